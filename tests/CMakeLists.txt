@@ -1,0 +1,35 @@
+find_package(Catch2 2 REQUIRED)
+include(Catch)
+
+# Catch2 v2 needs its main() compiled once; every test program reuses the object.
+add_library(benderlab_catch_main OBJECT catch_main.cpp)
+target_link_libraries(benderlab_catch_main PUBLIC Catch2::Catch2)
+
+# One test program per module, from tests/<module>/*.cpp, each TEST_CASE a ctest test.
+function(benderlab_add_test_program module)
+  file(GLOB sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${module}/*.cpp")
+  add_executable(test_${module} ${sources} $<TARGET_OBJECTS:benderlab_catch_main>)
+  target_link_libraries(test_${module} PRIVATE ${ARGN} Catch2::Catch2 benderlab_build_flags)
+  target_include_directories(test_${module} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+  target_compile_definitions(test_${module} PRIVATE
+    BENDERLAB_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+    BENDERLAB_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
+  catch_discover_tests(test_${module} TEST_PREFIX "${module}: ")
+endfunction()
+
+benderlab_add_test_program(signal benderlab::signal)
+benderlab_add_test_program(models benderlab::models)
+benderlab_add_test_program(dem benderlab::dem)
+benderlab_add_test_program(waves benderlab::waves Eigen3::Eigen)
+benderlab_add_test_program(cli)
+target_compile_definitions(test_cli PRIVATE BENDERLAB_CLI="$<TARGET_FILE:benderlab>")
+add_dependencies(test_cli benderlab)
+
+# Installs the build into a scratch prefix and builds a tiny project against it with
+# find_package(benderlab), so the exported package is checked, not assumed.
+add_test(NAME "package: find_package(benderlab) from an installed tree"
+  COMMAND ${CMAKE_COMMAND}
+    -DBUILD_DIR=${PROJECT_BINARY_DIR}
+    -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer-check
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/check_installed_package.cmake)
