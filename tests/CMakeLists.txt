@@ -21,8 +21,9 @@ benderlab_add_test_program(signal benderlab::signal)
 benderlab_add_test_program(models benderlab::models)
 benderlab_add_test_program(dem benderlab::dem)
 benderlab_add_test_program(waves benderlab::waves Eigen3::Eigen)
-benderlab_add_test_program(cli)
-target_compile_definitions(test_cli PRIVATE BENDERLAB_CLI="$<TARGET_FILE:benderlab>")
+benderlab_add_test_program(cli nlohmann_json::nlohmann_json)
+target_compile_definitions(test_cli PRIVATE BENDERLAB_CLI="$<TARGET_FILE:benderlab>"
+  BENDERLAB_VERSION="${PROJECT_VERSION}")
 add_dependencies(test_cli benderlab)
 
 # Installs the build into a scratch prefix and builds a tiny project against it with

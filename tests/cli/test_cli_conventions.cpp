@@ -1,0 +1,41 @@
+// The command-line conventions every subcommand shares (issue "Foundation").
+#include <catch2/catch.hpp>
+
+#include "run_cli.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+
+namespace {
+long count_lines(const std::string& s) { return std::count(s.begin(), s.end(), '\n'); }
+} // namespace
+
+TEST_CASE("--version prints the project version and exits 0", "[cli]") {
+  const CliResult r = run_cli("--version");
+  CHECK(r.exit_code == 0);
+  CHECK(r.out.find(BENDERLAB_VERSION) != std::string::npos);
+}
+
+TEST_CASE("--help lists every registered subcommand", "[cli]") {
+  const CliResult r = run_cli("--help");
+  CHECK(r.exit_code == 0);
+  for (const char* sub : {"run"}) CHECK(r.out.find(sub) != std::string::npos);
+}
+
+TEST_CASE("a usage error is one line on stderr and exit code 2", "[cli]") {
+  for (const char* args : {"", "--no-such-option", "no-such-command", "run --no-such-flag"}) {
+    INFO("arguments: " << args);
+    const CliResult r = run_cli(args);
+    CHECK(r.exit_code == 2);
+    CHECK(r.out.empty());
+    CHECK(count_lines(r.err) == 1);
+  }
+}
+
+TEST_CASE("run --json prints exactly one JSON object on stdout", "[cli]") {
+  const CliResult r = run_cli("run --json");
+  REQUIRE(r.exit_code == 0);
+  const auto doc = nlohmann::json::parse(r.out); // throws on anything but one JSON document
+  CHECK(doc.is_object());
+}
