@@ -11,13 +11,13 @@ namespace {
 long count_lines(const std::string& s) { return std::count(s.begin(), s.end(), '\n'); }
 } // namespace
 
-TEST_CASE("--version prints the project version and exits 0", "[cli]") {
+TEST_CASE("the version flag prints the project version and exits 0", "[cli]") {
   const CliResult r = run_cli("--version");
   CHECK(r.exit_code == 0);
   CHECK(r.out.find(BENDERLAB_VERSION) != std::string::npos);
 }
 
-TEST_CASE("--help lists every registered subcommand", "[cli]") {
+TEST_CASE("the help flag lists every registered subcommand", "[cli]") {
   const CliResult r = run_cli("--help");
   CHECK(r.exit_code == 0);
   for (const char* sub : {"run"}) CHECK(r.out.find(sub) != std::string::npos);
