@@ -1,0 +1,129 @@
+#include "io_text.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cstring>
+
+namespace benderlab::signal::io::detail {
+
+std::string_view trim(std::string_view s) noexcept {
+  std::size_t b = 0;
+  std::size_t e = s.size();
+  while (b < e && is_blank_char(s[b])) ++b;
+  while (e > b && is_blank_char(s[e - 1])) --e;
+  return s.substr(b, e - b);
+}
+
+bool is_blank(std::string_view s) noexcept { return trim(s).empty(); }
+
+bool iequals(std::string_view a, std::string_view b) noexcept {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const auto lower = [](char c) {
+      return (c >= 'A' && c <= 'Z') ? static_cast<char>(c + 32) : c;
+    };
+    if (lower(a[i]) != lower(b[i])) return false;
+  }
+  return true;
+}
+
+std::string_view strip_utf8_bom(std::string_view text) noexcept {
+  constexpr std::string_view bom = "\xEF\xBB\xBF";
+  if (text.substr(0, bom.size()) == bom) text.remove_prefix(bom.size());
+  return text;
+}
+
+bool LineCursor::next(Line& line) noexcept {
+  if (offset_ >= text_.size()) return false;
+  const std::size_t newline = text_.find('\n', offset_);
+  const std::size_t end = newline == std::string_view::npos ? text_.size() : newline;
+  std::string_view content = text_.substr(offset_, end - offset_);
+  if (!content.empty() && content.back() == '\r') content.remove_suffix(1);
+  line = Line{content, number_, offset_};
+  offset_ = newline == std::string_view::npos ? text_.size() : newline + 1;
+  ++number_;
+  return true;
+}
+
+std::vector<Cell> split_cells(std::string_view line, char delimiter) {
+  std::vector<Cell> cells;
+  const auto add = [&](std::size_t begin, std::size_t end) {
+    std::size_t b = begin;
+    std::size_t e = end;
+    while (b < e && is_blank_char(line[b])) ++b;
+    while (e > b && is_blank_char(line[e - 1])) --e;
+    cells.push_back(Cell{line.substr(b, e - b), b + 1});
+  };
+  if (delimiter == blank_run) {
+    std::size_t i = 0;
+    while (i < line.size()) {
+      while (i < line.size() && is_blank_char(line[i])) ++i;
+      if (i == line.size()) break;
+      const std::size_t begin = i;
+      while (i < line.size() && !is_blank_char(line[i])) ++i;
+      add(begin, i);
+    }
+    return cells;
+  }
+  std::size_t begin = 0;
+  for (;;) {
+    const std::size_t end = line.find(delimiter, begin);
+    if (end == std::string_view::npos) {
+      add(begin, line.size());
+      return cells;
+    }
+    add(begin, end);
+    begin = end + 1;
+  }
+}
+
+namespace {
+
+// The first few non-blank lines: enough to see header rows and a couple of data rows.
+std::vector<std::string_view> sample_lines(std::string_view text, std::size_t offset,
+                                           std::size_t wanted) {
+  std::vector<std::string_view> lines;
+  LineCursor cursor(text, offset);
+  Line line;
+  while (lines.size() < wanted && cursor.next(line))
+    if (!is_blank(line.text)) lines.push_back(line.text);
+  return lines;
+}
+
+} // namespace
+
+char sniff_delimiter(std::string_view text) {
+  const auto lines = sample_lines(text, 0, 8);
+  if (lines.empty()) return ',';
+  for (const char candidate : std::array{'\t', ';', ','}) {
+    const bool on_every_line = std::all_of(lines.begin(), lines.end(), [&](std::string_view l) {
+      return l.find(candidate) != std::string_view::npos;
+    });
+    if (on_every_line) return candidate;
+  }
+  const bool words_on_every_line = std::all_of(lines.begin(), lines.end(), [](std::string_view l) {
+    return split_cells(l, blank_run).size() >= 2;
+  });
+  return words_on_every_line ? blank_run : ',';
+}
+
+char sniff_decimal_mark(std::string_view text, std::size_t data_offset, char delimiter) {
+  if (delimiter == ',') return '.';
+  bool comma = false;
+  for (const std::string_view line : sample_lines(text, data_offset, 8))
+    for (const Cell& cell : split_cells(line, delimiter)) {
+      if (cell.text.find('.') != std::string_view::npos) return '.';
+      comma = comma || cell.text.find(',') != std::string_view::npos;
+    }
+  return comma ? ',' : '.';
+}
+
+std::string quoted(std::string_view text) {
+  constexpr std::size_t longest = 40;
+  std::string out(1, '\'');
+  out.append(text.substr(0, longest));
+  if (text.size() > longest) out.append("...");
+  return out.append(1, '\'');
+}
+
+} // namespace benderlab::signal::io::detail
