@@ -2,6 +2,8 @@
 // expected and what was found. Positions are counted by hand from the fixtures (make_fixtures.py).
 #include <catch2/catch.hpp>
 
+#include "test_data.hpp"
+
 #include "benderlab/signal/io/scope_reader.hpp"
 
 #include <filesystem>
@@ -12,9 +14,7 @@ using Catch::Contains;
 
 namespace {
 
-std::string fixture(const char* name) {
-  return (std::filesystem::path(BENDERLAB_TEST_DATA_DIR) / "scope" / name).string();
-}
+std::string fixture(const char* name) { return benderlab::test::scope_fixture(name).string(); }
 
 // The ReadError message of reading `name`, or "" when it reads.
 std::string read_error(const char* name, const io::ReadOptions& options = {}) {

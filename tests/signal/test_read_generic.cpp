@@ -2,6 +2,8 @@
 // Expected numbers are those make_fixtures.py writes.
 #include <catch2/catch.hpp>
 
+#include "test_data.hpp"
+
 #include "benderlab/signal/io/scope_reader.hpp"
 
 #include <filesystem>
@@ -11,14 +13,10 @@ namespace io = benderlab::signal::io;
 using benderlab::signal::Trace;
 using Catch::Contains;
 
-namespace {
-std::filesystem::path fixture(const char* name) {
-  return std::filesystem::path(BENDERLAB_TEST_DATA_DIR) / "scope" / name;
-}
-} // namespace
+using benderlab::test::scope_fixture;
 
 TEST_CASE("Generic tab-separated table with NAME [UNIT] headers", "[read][generic]") {
-  const Trace t = io::read_scope_file(fixture("generic_tab_header.tsv"));
+  const Trace t = io::read_scope_file(scope_fixture("generic_tab_header.tsv"));
   REQUIRE(t.size() == 5);
   CHECK(t.t0() == 0.0);
   CHECK(t.dt() == Approx(1e-5).epsilon(1e-9)); // "time [ms]": 0.01 ms
@@ -32,7 +30,7 @@ TEST_CASE("Generic tab-separated table with NAME [UNIT] headers", "[read][generi
 }
 
 TEST_CASE("Generic semicolon table with decimal commas and no header", "[read][generic]") {
-  const Trace t = io::read_scope_file(fixture("generic_semicolon_decimal_comma.csv"));
+  const Trace t = io::read_scope_file(scope_fixture("generic_semicolon_decimal_comma.csv"));
   REQUIRE(t.size() == 6);
   CHECK(t.dt() == Approx(1e-3).epsilon(1e-9));
   REQUIRE(t.channels().size() == 2);
@@ -43,7 +41,7 @@ TEST_CASE("Generic semicolon table with decimal commas and no header", "[read][g
 }
 
 TEST_CASE("Generic whitespace-separated table", "[read][generic]") {
-  const Trace t = io::read_scope_file(fixture("generic_whitespace.txt"));
+  const Trace t = io::read_scope_file(scope_fixture("generic_whitespace.txt"));
   REQUIRE(t.size() == 5);
   CHECK(t.dt() == Approx(1e-3).epsilon(1e-9));
   CHECK(t.channel(0).values.front() == -1.0);
@@ -51,7 +49,7 @@ TEST_CASE("Generic whitespace-separated table", "[read][generic]") {
 }
 
 TEST_CASE("Generic table with a units row under the names", "[read][generic]") {
-  const Trace t = io::read_scope_file(fixture("generic_units_row.csv"));
+  const Trace t = io::read_scope_file(scope_fixture("generic_units_row.csv"));
   REQUIRE(t.size() == 4);
   CHECK(t.dt() == Approx(0.5e-3).epsilon(1e-9)); // time unit "ms" from the units row
   CHECK(t.channel("TX").unit == "V");
@@ -61,14 +59,14 @@ TEST_CASE("Generic table with a units row under the names", "[read][generic]") {
 
 TEST_CASE("Generic single column needs dt and takes names and units from options",
           "[read][generic]") {
-  CHECK_THROWS_WITH(io::read_scope_file(fixture("generic_values_only.csv")),
+  CHECK_THROWS_WITH(io::read_scope_file(scope_fixture("generic_values_only.csv")),
                     Contains("generic_values_only.csv:1:1: expected a time column, or "
                              "options.dt_s for a table without one, found 1 column"));
   io::ReadOptions options;
   options.dt_s = 2e-6;
   options.channel_names = {"receiver"};
   options.channel_units = {"mV"};
-  const Trace t = io::read_scope_file(fixture("generic_values_only.csv"), options);
+  const Trace t = io::read_scope_file(scope_fixture("generic_values_only.csv"), options);
   REQUIRE(t.size() == 4);
   CHECK(t.t0() == 0.0);
   CHECK(t.dt() == 2e-6);
@@ -82,7 +80,7 @@ TEST_CASE("Generic options override every guess", "[read][generic]") {
   io::ReadOptions no_time;
   no_time.time_column = -1;
   no_time.dt_s = 1e-3;
-  const Trace all = io::read_scope_file(fixture("generic_units_row.csv"), no_time);
+  const Trace all = io::read_scope_file(scope_fixture("generic_units_row.csv"), no_time);
   REQUIRE(all.channels().size() == 3);
   CHECK(all.channel(0).name == "Time");
   CHECK(all.channel(0).unit == "ms");

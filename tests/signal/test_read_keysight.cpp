@@ -1,6 +1,8 @@
 // Keysight/Agilent InfiniiVision layout. Expected numbers are those make_fixtures.py writes.
 #include <catch2/catch.hpp>
 
+#include "test_data.hpp"
+
 #include "benderlab/signal/io/scope_reader.hpp"
 
 #include <filesystem>
@@ -8,14 +10,10 @@
 namespace io = benderlab::signal::io;
 using benderlab::signal::Trace;
 
-namespace {
-std::filesystem::path fixture(const char* name) {
-  return std::filesystem::path(BENDERLAB_TEST_DATA_DIR) / "scope" / name;
-}
-} // namespace
+using benderlab::test::scope_fixture;
 
 TEST_CASE("Keysight file reads analog channels and skips the bus column", "[read][keysight]") {
-  const Trace t = io::read_scope_file(fixture("keysight_2ch_bus.csv"));
+  const Trace t = io::read_scope_file(scope_fixture("keysight_2ch_bus.csv"));
   // Ten rows, the last two with CH2 empty: a shorter record, cut off.
   REQUIRE(t.size() == 8);
   CHECK(t.t0() == Approx(-2e-6).epsilon(1e-12));

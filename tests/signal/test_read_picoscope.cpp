@@ -2,6 +2,8 @@
 // Expected numbers are those make_fixtures.py writes.
 #include <catch2/catch.hpp>
 
+#include "test_data.hpp"
+
 #include "benderlab/signal/io/scope_reader.hpp"
 
 #include <filesystem>
@@ -9,15 +11,11 @@
 namespace io = benderlab::signal::io;
 using benderlab::signal::Trace;
 
-namespace {
-std::filesystem::path fixture(const char* name) {
-  return std::filesystem::path(BENDERLAB_TEST_DATA_DIR) / "scope" / name;
-}
-} // namespace
+using benderlab::test::scope_fixture;
 
 TEST_CASE("PicoScope French-locale file: semicolons and decimal commas in us",
           "[read][picoscope]") {
-  const Trace t = io::read_scope_file(fixture("picoscope_fr.csv"));
+  const Trace t = io::read_scope_file(scope_fixture("picoscope_fr.csv"));
   REQUIRE(t.size() == 8);
   CHECK(t.t0() == Approx(-10e-6).epsilon(1e-12)); // "(us)" converted to seconds
   CHECK(t.dt() == Approx(0.8e-6).epsilon(1e-9));
@@ -34,7 +32,7 @@ TEST_CASE("PicoScope French-locale file: semicolons and decimal commas in us",
 }
 
 TEST_CASE("PicoScope English-locale file: commas and points in ms", "[read][picoscope]") {
-  const Trace t = io::read_scope_file(fixture("picoscope_en.csv"));
+  const Trace t = io::read_scope_file(scope_fixture("picoscope_en.csv"));
   REQUIRE(t.size() == 6);
   CHECK(t.t0() == Approx(-1e-3).epsilon(1e-12));
   CHECK(t.dt() == Approx(5e-5).epsilon(1e-9));

@@ -2,6 +2,8 @@
 // Expected numbers are those make_fixtures.py writes.
 #include <catch2/catch.hpp>
 
+#include "test_data.hpp"
+
 #include "benderlab/signal/io/scope_reader.hpp"
 
 #include <filesystem>
@@ -9,14 +11,10 @@
 namespace io = benderlab::signal::io;
 using benderlab::signal::Trace;
 
-namespace {
-std::filesystem::path fixture(const char* name) {
-  return std::filesystem::path(BENDERLAB_TEST_DATA_DIR) / "scope" / name;
-}
-} // namespace
+using benderlab::test::scope_fixture;
 
 TEST_CASE("Rigol file rebuilds time from Start and Increment", "[read][rigol]") {
-  const Trace t = io::read_scope_file(fixture("rigol_sequence.csv"));
+  const Trace t = io::read_scope_file(scope_fixture("rigol_sequence.csv"));
   REQUIRE(t.size() == 12);
   CHECK(t.t0() == -1e-6); // copied from the header, not fitted
   CHECK(t.dt() == 5e-8);
@@ -32,7 +30,7 @@ TEST_CASE("Rigol file rebuilds time from Start and Increment", "[read][rigol]") 
 }
 
 TEST_CASE("Rigol file without a sequence column", "[read][rigol]") {
-  const Trace t = io::read_scope_file(fixture("rigol_no_sequence.csv"));
+  const Trace t = io::read_scope_file(scope_fixture("rigol_no_sequence.csv"));
   REQUIRE(t.size() == 6);
   CHECK(t.t0() == -2e-3);
   CHECK(t.dt() == 1e-5);
@@ -43,7 +41,7 @@ TEST_CASE("Rigol file without a sequence column", "[read][rigol]") {
 }
 
 TEST_CASE("Rigol file with times in the X column", "[read][rigol]") {
-  const Trace t = io::read_scope_file(fixture("rigol_time_column.csv"));
+  const Trace t = io::read_scope_file(scope_fixture("rigol_time_column.csv"));
   REQUIRE(t.size() == 5);
   CHECK(t.t0() == -1e-6);
   CHECK(t.dt() == Approx(1e-7).epsilon(1e-9));

@@ -2,6 +2,8 @@
 // Expected numbers are those make_fixtures.py writes.
 #include <catch2/catch.hpp>
 
+#include "test_data.hpp"
+
 #include "benderlab/signal/io/scope_reader.hpp"
 
 #include <filesystem>
@@ -9,14 +11,10 @@
 namespace io = benderlab::signal::io;
 using benderlab::signal::Trace;
 
-namespace {
-std::filesystem::path fixture(const char* name) {
-  return std::filesystem::path(BENDERLAB_TEST_DATA_DIR) / "scope" / name;
-}
-} // namespace
+using benderlab::test::scope_fixture;
 
 TEST_CASE("Siglent two-line file with a byte-order mark and CRLF", "[read][siglent]") {
-  const Trace t = io::read_scope_file(fixture("siglent_2line.csv"));
+  const Trace t = io::read_scope_file(scope_fixture("siglent_2line.csv"));
   REQUIRE(t.size() == 6);
   CHECK(t.t0() == Approx(-5e-7).epsilon(1e-12));
   CHECK(t.dt() == Approx(1e-7).epsilon(1e-9));
@@ -30,7 +28,7 @@ TEST_CASE("Siglent two-line file with a byte-order mark and CRLF", "[read][sigle
 }
 
 TEST_CASE("Siglent full header: the data's unit row wins over the unit stamp", "[read][siglent]") {
-  const Trace t = io::read_scope_file(fixture("siglent_full_header.csv"));
+  const Trace t = io::read_scope_file(scope_fixture("siglent_full_header.csv"));
   REQUIRE(t.size() == 6);
   CHECK(t.t0() == Approx(-3e-6).epsilon(1e-12));
   CHECK(t.dt() == Approx(1e-6).epsilon(1e-9));

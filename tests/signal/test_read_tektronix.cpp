@@ -2,6 +2,8 @@
 // Expected numbers are those tests/data/scope/make_fixtures.py writes.
 #include <catch2/catch.hpp>
 
+#include "test_data.hpp"
+
 #include "benderlab/signal/io/scope_reader.hpp"
 #include "benderlab/signal/io/shot.hpp"
 
@@ -11,12 +13,9 @@
 
 namespace io = benderlab::signal::io;
 using benderlab::signal::Trace;
+using benderlab::test::scope_fixture;
 
 namespace {
-
-std::filesystem::path fixture(const char* name) {
-  return std::filesystem::path(BENDERLAB_TEST_DATA_DIR) / "scope" / name;
-}
 
 std::string text_of(const std::filesystem::path& file) {
   std::ifstream in(file, std::ios::binary);
@@ -29,8 +28,8 @@ std::string text_of(const std::filesystem::path& file) {
 
 TEST_CASE("Tektronix TDS file reads its one channel and the metadata beside it",
           "[read][tektronix]") {
-  const Trace t = io::read_scope_file(fixture("F0007CH1.CSV")); // CRLF line ends
-  CHECK(io::detect_layout(text_of(fixture("F0007CH1.CSV"))) == "tektronix-tds");
+  const Trace t = io::read_scope_file(scope_fixture("F0007CH1.CSV")); // CRLF line ends
+  CHECK(io::detect_layout(text_of(scope_fixture("F0007CH1.CSV"))) == "tektronix-tds");
   REQUIRE(t.size() == 20);
   CHECK(t.t0() == Approx(-5e-6).epsilon(1e-12));
   CHECK(t.dt() == Approx(1e-6).epsilon(1e-12));
@@ -42,7 +41,7 @@ TEST_CASE("Tektronix TDS file reads its one channel and the metadata beside it",
   CHECK(t.channel(0).values[2] == 0.0);
   CHECK(t.source().vendor == "tektronix");
   CHECK(t.source().model == "TBS1052B");
-  CHECK(t.source().file == fixture("F0007CH1.CSV").string());
+  CHECK(t.source().file == scope_fixture("F0007CH1.CSV").string());
   // Trigger Point 5 is a sample index: -5 us + 5 * 1 us.
   REQUIRE(t.source().trigger_time_s.has_value());
   CHECK(*t.source().trigger_time_s == Approx(0.0).margin(1e-15));
@@ -51,7 +50,7 @@ TEST_CASE("Tektronix TDS file reads its one channel and the metadata beside it",
 TEST_CASE("Tektronix channel files of one shot are grouped whatever their case",
           "[read][tektronix]") {
   const auto shots = io::group_shots(
-      {fixture("f0007ch2.csv"), fixture("rigol_sequence.csv"), fixture("F0007CH1.CSV")});
+      {scope_fixture("f0007ch2.csv"), scope_fixture("rigol_sequence.csv"), scope_fixture("F0007CH1.CSV")});
   REQUIRE(shots.size() == 2);
   // Ordered by first path: "F0007CH1.CSV" sorts before "rigol_sequence.csv".
   REQUIRE(shots[0].size() == 2);
@@ -64,7 +63,7 @@ TEST_CASE("Tektronix channel files of one shot are grouped whatever their case",
 TEST_CASE("A Tektronix shot merges CH1 and CH2 files on one time base", "[read][tektronix]") {
   io::ReadOptions options;
   options.min_channels = 2;
-  const Trace t = io::read_shot({fixture("F0007CH1.CSV"), fixture("f0007ch2.csv")}, options);
+  const Trace t = io::read_shot({scope_fixture("F0007CH1.CSV"), scope_fixture("f0007ch2.csv")}, options);
   REQUIRE(t.channels().size() == 2);
   CHECK(t.channel(0).name == "CH1");
   CHECK(t.channel(1).name == "CH2");
@@ -72,29 +71,29 @@ TEST_CASE("A Tektronix shot merges CH1 and CH2 files on one time base", "[read][
   CHECK(t.channel("CH2").values.back() == 0.019);
   CHECK(t.size() == 20);
   CHECK(t.dt() == Approx(1e-6).epsilon(1e-12));
-  CHECK(t.source().file == fixture("F0007CH1.CSV").string());
+  CHECK(t.source().file == scope_fixture("F0007CH1.CSV").string());
   CHECK(t.source().model == "TBS1052B");
 }
 
 TEST_CASE("A Tektronix shot refuses files that do not belong together", "[read][tektronix]") {
   using Catch::Contains;
-  const std::string ch1 = fixture("F0007CH1.CSV").string();
-  CHECK_THROWS_WITH(io::read_shot({fixture("F0007CH1.CSV"), fixture("rigol_time_column.csv")}),
+  const std::string ch1 = scope_fixture("F0007CH1.CSV").string();
+  CHECK_THROWS_WITH(io::read_shot({scope_fixture("F0007CH1.CSV"), scope_fixture("rigol_time_column.csv")}),
                     Contains("rigol_time_column.csv: expected 20 samples like " + ch1) &&
                         Contains("found 5"));
-  CHECK_THROWS_WITH(io::read_shot({fixture("F0007CH1.CSV"), fixture("F0007CH1.CSV")}),
+  CHECK_THROWS_WITH(io::read_shot({scope_fixture("F0007CH1.CSV"), scope_fixture("F0007CH1.CSV")}),
                     Contains("expected a channel not already in the shot, found 'CH1' again"));
   io::ReadOptions two;
   two.min_channels = 2;
   // Alone, the CH1 file is one channel; the Source row (line 7) is what names it.
-  CHECK_THROWS_WITH(io::read_shot({fixture("F0007CH1.CSV")}, two),
+  CHECK_THROWS_WITH(io::read_shot({scope_fixture("F0007CH1.CSV")}, two),
                     Contains("F0007CH1.CSV:7:1: expected at least 2 channels, found 1 (CH1)"));
   CHECK_THROWS_AS(io::read_shot({}), std::invalid_argument);
 }
 
 TEST_CASE("Tektronix MSO file reads the TIME block with per-channel units", "[read][tektronix]") {
-  const Trace t = io::read_scope_file(fixture("tek_mso54_2ch.csv"));
-  CHECK(io::detect_layout(text_of(fixture("tek_mso54_2ch.csv"))) == "tektronix-mso");
+  const Trace t = io::read_scope_file(scope_fixture("tek_mso54_2ch.csv"));
+  CHECK(io::detect_layout(text_of(scope_fixture("tek_mso54_2ch.csv"))) == "tektronix-mso");
   REQUIRE(t.size() == 10);
   CHECK(t.t0() == Approx(-8e-7).epsilon(1e-12));
   CHECK(t.dt() == Approx(2e-7).epsilon(1e-12)); // "Horizontal Units,S": seconds
