@@ -4,10 +4,16 @@
 namespace benderlab::cli {
 
 Command run_command();
+Command analyse_command();
+Command filter_command();
+Command inspect_command();
 
 const std::vector<Command>& all_commands() {
   static const std::vector<Command> commands = {
       run_command(),
+      analyse_command(),
+      filter_command(),
+      inspect_command(),
   };
   return commands;
 }

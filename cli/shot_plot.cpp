@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <utility>
 #include <stdexcept>
 #include <system_error>
 
@@ -32,6 +34,19 @@ std::vector<double> times_ms(const signal::Trace& t) {
   return ms;
 }
 
+// Time span worth looking at, in ms: from a little before the earliest mark to a little after
+// the latest (long records are mostly quiet tail), clipped to the record.
+std::pair<double, double> time_span_ms(const ShotPlot& p) {
+  const double start = 1e3 * p.raw->t0(), end = 1e3 * (p.raw->t0() + p.raw->duration());
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (const auto& m : p.picks)
+    for (double t : {m.input_time_s, m.output_time_s})
+      if (std::isfinite(t)) lo = std::min(lo, 1e3 * t), hi = std::max(hi, 1e3 * t);
+  if (!std::isfinite(lo)) return {start, end};
+  const double margin = std::max(0.5 * (hi - lo), 0.05 * (end - start));
+  return {std::max(start, lo - margin), std::min(end, hi + 2.0 * margin)};
+}
+
 void draw_panel(const ShotPlot& p, const std::string& channel, bool is_input) {
   const auto& raw = p.raw->channel(channel);
   const auto& done = p.processed->channel(channel);
@@ -40,14 +55,14 @@ void draw_panel(const ShotPlot& p, const std::string& channel, bool is_input) {
   double ymin = *lo, ymax = *hi;
   for (double v : done.values) ymin = std::min(ymin, v), ymax = std::max(ymax, v);
   const double pad = 0.05 * std::max(ymax - ymin, 1e-300);
+  const auto [t_from, t_to] = time_span_ms(p);
   pladv(0);
-  plvpor(0.09, 0.97, 0.14, 0.88);
-  plwind(t_raw.front(), t_raw.back(), ymin - pad, ymax + pad);
+  plvpor(0.08, 0.72, 0.14, 0.88);
+  plwind(t_from, t_to, ymin - pad, ymax + pad);
   plcol0(black);
   plbox("bcnst", 0.0, 0, "bcnstv", 0.0, 0);
-  const std::string what = is_input ? "input (transmitter) " : "output (receiver) ";
-  pllab("time (ms)", (channel + " (" + raw.unit + ")").c_str(),
-        (what + channel + (is_input ? "   " + p.title : std::string())).c_str());
+  const std::string what = is_input ? "transmitter (input): " + p.title : std::string("receiver (output)");
+  pllab("time (ms)", (channel + " (" + raw.unit + ")").c_str(), what.c_str());
   plcol0(grey);
   plline(static_cast<PLINT>(t_raw.size()), t_raw.data(), raw.values.data());
   plcol0(is_input ? blue : red);
@@ -75,8 +90,9 @@ void draw_legend(const ShotPlot& p) {
   for (const auto& l : labels) texts.push_back(l.c_str());
   std::vector<PLINT> text_colours(opts.size(), black);
   PLFLT width = 0, height = 0;
-  pllegend(&width, &height, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX, PL_POSITION_RIGHT | PL_POSITION_TOP,
-           0.01, 0.01, 0.1, white, black, 1, 0, 0, n, opts.data(), 1.0, 0.6, 2.0, 1.0,
+  pllegend(&width, &height, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX,
+           PL_POSITION_RIGHT | PL_POSITION_OUTSIDE, 0.01, 0.0, 0.06, white, black, 1, 0, 0,
+           n, opts.data(), 1.0, 0.6, 1.5, 0.0,
            text_colours.data(), texts.data(), nullptr, nullptr, nullptr, nullptr,
            colours.data(), styles.data(), widths.data(), nullptr, nullptr, nullptr, nullptr);
 }

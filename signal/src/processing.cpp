@@ -1,0 +1,71 @@
+#include "benderlab/signal/processing.hpp"
+
+#include "benderlab/signal/baseline.hpp"
+#include "benderlab/signal/sos_filter.hpp"
+#include "pick_support.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace benderlab::signal {
+namespace {
+
+Trace corrected_baseline(const Trace& raw, BaselineCorrection mode, ProcessedTrace& out) {
+  if (mode == BaselineCorrection::none) return raw;
+  const double trigger_s = raw.source().trigger_time_s.value_or(0.0);
+  if (pretrigger_sample_count(raw) < 2) {
+    out.flags.push_back("baseline_not_corrected");
+    out.notes.push_back("base line not corrected: fewer than 2 samples precede the trigger at " +
+                        detail::brief_number(trigger_s) + " s");
+    return raw;
+  }
+  if (mode == BaselineCorrection::pretrigger_mean) {
+    out.notes.push_back("base line: pre-trigger mean subtracted");
+    return subtract_pretrigger_mean(raw, trigger_s);
+  }
+  out.notes.push_back("base line: pre-trigger linear trend subtracted");
+  return remove_linear_trend(raw, trigger_s);
+}
+
+const char* band_name(FilterBand band) {
+  switch (band) {
+  case FilterBand::lowpass: return "low-pass";
+  case FilterBand::highpass: return "high-pass";
+  case FilterBand::bandpass: return "band-pass";
+  }
+  return "?";
+}
+
+} // namespace
+
+std::size_t pretrigger_sample_count(const Trace& t) {
+  const double trigger_s = t.source().trigger_time_s.value_or(0.0);
+  if (trigger_s <= t.t0()) return 0;
+  return std::min(t.size(), static_cast<std::size_t>(std::ceil((trigger_s - t.t0()) / t.dt())));
+}
+
+ProcessedTrace process_trace(const Trace& trace, const ProcessingSettings& s, double delay_frequency_hz) {
+  ProcessedTrace out{trace, {}, {}};
+  out.trace = corrected_baseline(trace, s.baseline, out);
+  if (!s.filter) return out;
+  const SosFilter sos = design_butterworth(*s.filter, trace.sampling_rate_hz());
+  std::string what = "Butterworth " + std::string(band_name(s.filter->band)) + " of order " +
+                     std::to_string(s.filter->order) + " on every channel";
+  if (!s.causal_filter) {
+    out.notes.push_back(what + ", zero-phase (forward-backward): no delay");
+    out.trace = filter_zero_phase(out.trace, sos);
+    return out;
+  }
+  what += ", causal: it delays every channel";
+  if (std::isfinite(delay_frequency_hz) && delay_frequency_hz > 0.0 &&
+      delay_frequency_hz < 0.5 * trace.sampling_rate_hz()) {
+    const double delay = frequency_response(sos, delay_frequency_hz, trace.sampling_rate_hz()).group_delay_s;
+    what += " by about " + detail::brief_number(delay) + " s at " + detail::brief_number(delay_frequency_hz) +
+            " Hz (travel times cancel it only as far as input and output share that frequency)";
+  }
+  out.notes.push_back(what);
+  out.trace = filter_causal(out.trace, sos);
+  return out;
+}
+
+} // namespace benderlab::signal

@@ -1,0 +1,126 @@
+// benderlab analyse / inspect / filter on files written for the test, with known answers.
+#include <catch2/catch.hpp>
+
+#include "run_cli.hpp"
+#include "scratch_folder.hpp"
+
+#include "benderlab/signal/io/trace_csv_writer.hpp"
+#include "benderlab/signal/synthetic_shot.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <fstream>
+
+using benderlab::signal::SyntheticShotOptions;
+
+namespace {
+
+// A shot of 0.1 m at Vs = 200 m/s (0.5 ms), 5 kHz, written as the generic CSV the tool exports.
+void write_shot(const std::filesystem::path& file, double travel_time_s = 0.5e-3) {
+  SyntheticShotOptions o;
+  o.path.travel_time_s = travel_time_s;
+  o.samples = 3000;
+  o.t0_s = -0.5e-3;
+  o.snr_db = 40.0;
+  benderlab::signal::io::write_trace_csv(benderlab::signal::synthetic_shot(o), file);
+}
+
+std::string quoted(const std::filesystem::path& p) { return "'" + p.string() + "'"; }
+
+} // namespace
+
+TEST_CASE("inspect --json shows what the reader understood", "[cli]") {
+  ScratchFolder dir("inspect");
+  {
+    std::ofstream f(dir / "scope.csv");
+    f << "time (s),CH1 (V),CH2 (mV)\n-0.001,0.5,12\n-0.0009,0.25,13\n-0.0008,-0.125,14\n";
+  }
+  const CliResult r = run_cli("inspect --json " + quoted(dir / "scope.csv"));
+  REQUIRE(r.exit_code == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  CHECK(j["n"] == 3);
+  CHECK(j["dt"].get<double>() == Approx(1e-4));
+  CHECK(j["t0"].get<double>() == Approx(-1e-3));
+  REQUIRE(j["channels"].size() == 2);
+  CHECK(j["channels"][1]["unit"] == "mV");
+  CHECK(j["channels"][0]["first"].get<double>() == 0.5);
+  CHECK(j["channels"][1]["last"].get<double>() == 14.0);
+  CHECK(j.contains("vendor"));
+}
+
+TEST_CASE("analyse reports every file and goes on past a bad one", "[cli]") {
+  ScratchFolder dir("analyse");
+  write_shot(dir / "shot1.csv", 0.5e-3);
+  write_shot(dir / "shot2.csv", 0.4e-3);
+  { std::ofstream(dir / "shot3.csv") << "time,a,b\n0,1,2\n0.001,x,3\n"; }
+  const CliResult r = run_cli("analyse " + quoted(dir.path()) + " --length 0.1 --density 1800 --json --table " +
+                              quoted(dir / "summary.csv") + " --plots " + quoted(dir / "plots"));
+  CHECK(r.exit_code == 1); // some files failed
+  const auto j = nlohmann::json::parse(r.out);
+  REQUIRE(j["files"].size() == 2);
+  CHECK(j["files"][0]["median"]["vs_m_s"].get<double>() == Approx(200.0).epsilon(0.01));
+  CHECK(j["files"][1]["median"]["vs_m_s"].get<double>() == Approx(250.0).epsilon(0.01));
+  const auto& fmp = j["files"][0]["methods"]["first_main_peak"];
+  CHECK(fmp["g0_pa"].get<double>() == Approx(1800.0 * std::pow(fmp["vs_m_s"].get<double>(), 2)));
+  REQUIRE(j["errors"].size() == 1);
+  const std::string error = j["errors"][0]["error"];
+  CHECK(error.find("shot3.csv:3:") != std::string::npos); // file:line:column of the bad cell
+  CHECK(r.err.find("shot3.csv") != std::string::npos);
+  CHECK(std::filesystem::exists(dir / "plots" / "shot1.png"));
+  CHECK(std::filesystem::exists(dir / "plots" / "shot2.png"));
+  std::ifstream table(dir / "summary.csv");
+  std::string header, row1, row2, extra;
+  std::getline(table, header), std::getline(table, row1), std::getline(table, row2);
+  CHECK(header.rfind("file,median_vs_m_s", 0) == 0);
+  CHECK(row1.find("shot1.csv") != std::string::npos);
+  CHECK_FALSE(std::getline(table, extra));
+}
+
+TEST_CASE("analyse of a folder of many files shows progress on stderr", "[cli]") {
+  ScratchFolder dir("progress");
+  for (int i = 0; i < 12; ++i) write_shot(dir / ("s" + std::to_string(10 + i) + ".csv"));
+  const CliResult r = run_cli("analyse " + quoted(dir.path()) + " --length 0.1 --density 1800 --json");
+  CHECK(r.exit_code == 0);
+  CHECK(r.err.find("analysing: 12/12") != std::string::npos);
+  CHECK(nlohmann::json::parse(r.out)["files"].size() == 12);
+}
+
+TEST_CASE("analyse groups repeated shots into steps with their spread", "[cli]") {
+  ScratchFolder dir("steps");
+  write_shot(dir / "a1.csv", 0.5e-3), write_shot(dir / "a2.csv", 0.5e-3), write_shot(dir / "a3.csv", 0.5e-3);
+  const CliResult r =
+      run_cli("analyse " + quoted(dir.path()) + " --length 0.1 --density 1800 --shots-per-step 3 --stack --json");
+  REQUIRE(r.exit_code == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  REQUIRE(j["steps"].size() == 1);
+  // Same path, independent noise: the three shots agree to far better than the thesis' 1.5 %.
+  CHECK(j["steps"][0]["median_spread_percent"].get<double>() < 1.5);
+  CHECK(j["steps"][0]["stacked"]["median"]["vs_m_s"].get<double>() == Approx(200.0).epsilon(0.01));
+}
+
+TEST_CASE("analyse without its required numbers is a usage error", "[cli]") {
+  ScratchFolder dir("usage");
+  write_shot(dir / "s.csv");
+  const CliResult r = run_cli("analyse " + quoted(dir / "s.csv") + " --density 1800");
+  CHECK(r.exit_code == 2);
+  CHECK(r.err.find("--length") != std::string::npos);
+}
+
+TEST_CASE("filter writes the processed trace that inspect reads back", "[cli]") {
+  ScratchFolder dir("filter");
+  write_shot(dir / "raw.csv");
+  const CliResult r = run_cli("filter " + quoted(dir / "raw.csv") + " --lowpass 20000 --order 2 --causal --json --out " +
+                              quoted(dir / "done.csv"));
+  REQUIRE(r.exit_code == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  CHECK(j["samples"] == 3000);
+  CHECK(j["notes"].dump().find("delays") != std::string::npos); // a causal filter says it delays
+  const auto back = nlohmann::json::parse(run_cli("inspect --json " + quoted(dir / "done.csv")).out);
+  CHECK(back["n"] == 3000);
+}
+
+TEST_CASE("a missing file is a run failure naming it", "[cli]") {
+  const CliResult r = run_cli("analyse /no/such/folder --length 0.1 --density 1800");
+  CHECK(r.exit_code == 1);
+  CHECK(r.err.find("/no/such/folder") != std::string::npos);
+}
