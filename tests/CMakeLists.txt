@@ -33,4 +33,5 @@ add_test(NAME "package: find_package(benderlab) from an installed tree"
     -DBUILD_DIR=${PROJECT_BINARY_DIR}
     -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer-check
+    -DSANITIZE=${BENDERLAB_SANITIZE}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/check_installed_package.cmake)
