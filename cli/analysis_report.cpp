@@ -3,13 +3,18 @@
 #include <fmt/core.h>
 
 #include <cmath>
+#include <limits>
 
 namespace benderlab::cli {
 
-nlohmann::json finite_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
+nlohmann::ordered_json finite_or_null(double v) { return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(); }
 
-nlohmann::json shot_json(const std::string& file, const signal::ShotAnalysis& a) {
-  nlohmann::json methods = nlohmann::json::object();
+double number_or_nan(const nlohmann::ordered_json& v) {
+  return v.is_number() ? v.get<double>() : std::numeric_limits<double>::quiet_NaN();
+}
+
+nlohmann::ordered_json shot_json(const std::string& file, const signal::ShotAnalysis& a) {
+  nlohmann::ordered_json methods = nlohmann::ordered_json::object();
   for (const auto& m : a.methods) {
     methods[m.pick.method] = {
         {"found", m.pick.found},
@@ -38,13 +43,13 @@ nlohmann::json shot_json(const std::string& file, const signal::ShotAnalysis& a)
   };
 }
 
-nlohmann::json step_json(const std::vector<std::string>& files, const signal::StepAnalysis& step) {
-  nlohmann::json methods = nlohmann::json::object();
+nlohmann::ordered_json step_json(const std::vector<std::string>& files, const signal::StepAnalysis& step) {
+  nlohmann::ordered_json methods = nlohmann::ordered_json::object();
   for (const auto& m : step.methods)
     methods[m.method] = {{"shots_found", m.shots_found},
                          {"mean_vs_m_s", finite_or_null(m.mean_vs_m_s)},
                          {"spread_percent", finite_or_null(m.spread_percent)}};
-  nlohmann::json j = {{"files", files},
+  nlohmann::ordered_json j = {{"files", files},
                       {"methods", methods},
                       {"mean_median_vs_m_s", finite_or_null(step.mean_median_vs_m_s)},
                       {"median_spread_percent", finite_or_null(step.median_spread_percent)},
@@ -103,6 +108,11 @@ double reference_input_time(const signal::ShotAnalysis& a) {
   return a.processed.source().trigger_time_s.value_or(0.0);
 }
 } // namespace
+
+std::string summary_csv_error_row(const std::string& file, const std::string& error) {
+  const std::size_t numbers = 8 + 2 * signal::travel_time_methods().size();
+  return fmt::format("{}{},{}", csv_quoted(file), std::string(numbers, ','), csv_quoted("error: " + error));
+}
 
 std::vector<PickMark> pick_marks(const signal::ShotAnalysis& a) {
   const double reference = reference_input_time(a);

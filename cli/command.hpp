@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 
 #include <functional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -13,6 +14,12 @@ namespace benderlab::cli {
 // succeeded. The action returns the exit code (0 ok, 1 run failure); it may also throw, and
 // main() turns the exception into a one-line message and exit code 1.
 using Action = std::function<int()>;
+
+// Thrown by an action for arguments that parse but make no sense together (an empty window, a
+// band-pass with low >= high): main() reports it like a parse error, one line and exit code 2.
+struct UsageError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
 
 struct Command {
   std::string name;

@@ -48,6 +48,10 @@ int main(int argc, char** argv) {
   const CLI::App* chosen = app.get_subcommands().front();
   try {
     return actions.at(chosen)();
+  } catch (const benderlab::cli::UsageError& e) {
+    std::cerr << "benderlab " << chosen->get_name() << ": usage error: " << one_line(e.what())
+              << " (see benderlab " << chosen->get_name() << " --help)\n";
+    return 2;
   } catch (const std::exception& e) {
     std::cerr << "benderlab " << chosen->get_name() << ": error: " << one_line(e.what()) << "\n";
     return 1;

@@ -1,5 +1,8 @@
 #include "processing_options.hpp"
 
+#include "cli_checks.hpp"
+#include "command.hpp"
+
 #include "benderlab/signal/shot_analysis.hpp"
 #include "benderlab/signal/spectrum.hpp"
 
@@ -12,19 +15,23 @@ void ProcessingOptions::add_options(CLI::App& app) {
   app.add_option("--baseline", baseline, "Base-line correction: none, mean (pre-trigger mean) or trend")
       ->check(CLI::IsMember({"none", "mean", "trend"}))
       ->capture_default_str();
-  auto* lp = app.add_option("--lowpass", lowpass_hz, "Butterworth low-pass cutoff (Hz)")->check(CLI::PositiveNumber);
-  auto* hp = app.add_option("--highpass", highpass_hz, "Butterworth high-pass cutoff (Hz)")->check(CLI::PositiveNumber);
+  auto* lp = app.add_option("--lowpass", lowpass_hz, "Butterworth low-pass cutoff (Hz)")->check(positive_finite);
+  auto* hp = app.add_option("--highpass", highpass_hz, "Butterworth high-pass cutoff (Hz)")->check(positive_finite);
   auto* bp = app.add_option("--bandpass", bandpass_hz, "Butterworth band-pass edges LOW,HIGH (Hz)")
                  ->expected(2)
                  ->delimiter(',')
-                 ->check(CLI::PositiveNumber);
+                 ->check(positive_finite);
   auto* none = app.add_flag("--no-filter", no_filter, "Do not filter (default: order-1 low-pass at 5x the drive frequency)");
   lp->excludes(hp)->excludes(bp)->excludes(none);
   hp->excludes(bp)->excludes(none);
   bp->excludes(none);
-  app.add_option("--order", order, "Butterworth order, 1 to 8")->check(CLI::Range(1, 8))->capture_default_str();
-  app.add_flag("--causal", causal, "Causal (one-pass) filtering, which delays the signal (default: zero-phase)");
-  app.add_option("--frequency", frequency_hz, "Drive (input) frequency in Hz, when known")->check(CLI::PositiveNumber);
+  app.add_option("--order", order, "Butterworth order, 1 to 8 (also of the default low-pass)")
+      ->check(CLI::Range(1, 8))
+      ->capture_default_str()
+      ->excludes(none);
+  app.add_flag("--causal", causal, "Causal (one-pass) filtering, which delays the signal (default: zero-phase)")
+      ->excludes(none);
+  app.add_option("--frequency", frequency_hz, "Drive (input) frequency in Hz, when known")->check(positive_finite);
 }
 
 namespace {
@@ -56,13 +63,16 @@ std::optional<signal::ButterworthSpec> ProcessingOptions::filter(const signal::T
   const double drive_hz = drive_frequency_hz(trace, input_channel);
   if (!std::isfinite(drive_hz)) return std::nullopt; // a flat input: nothing to set a cutoff from
   signal::ButterworthSpec spec = signal::thesis_lowpass(drive_hz);
+  spec.order = order;
   spec.high_hz = std::min(spec.high_hz, 0.4 * trace.sampling_rate_hz());
   return spec;
 }
 
-} // namespace benderlab::cli
-
-namespace benderlab::cli {
+void ProcessingOptions::check() const {
+  if (bandpass_hz.size() == 2 && !(bandpass_hz[0] < bandpass_hz[1]))
+    throw UsageError("--bandpass " + std::to_string(bandpass_hz[0]) + "," + std::to_string(bandpass_hz[1]) +
+                     ": the low edge must be below the high edge (Hz)");
+}
 
 double ProcessingOptions::drive_frequency_hz(const signal::Trace& trace, const std::string& input_channel) const {
   if (frequency_hz) return *frequency_hz;

@@ -25,10 +25,13 @@ struct ProcessingOptions {
   // Adds --baseline, --lowpass, --highpass, --bandpass, --order, --causal, --no-filter and
   // --frequency to `app`.
   void add_options(CLI::App& app);
-  // The processing asked for. Without a filter option: the thesis' order-1 low-pass at five
+  // The processing asked for. Without a filter option: the thesis' low-pass (order 1, or --order) at five
   // times the drive frequency (--frequency, else the dominant frequency of `input_channel`), kept
   // below 0.4 of the sampling rate so that the default never asks for a cutoff past Nyquist.
   signal::ProcessingSettings settings(const signal::Trace& trace, const std::string& input_channel) const;
+  // Throws UsageError for options that parse but contradict each other (a band-pass whose low
+  // edge is not below its high edge).
+  void check() const;
   // --frequency, else the dominant frequency of `input_channel` (NaN for a flat channel).
   double drive_frequency_hz(const signal::Trace& trace, const std::string& input_channel) const;
 

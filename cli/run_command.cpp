@@ -60,7 +60,7 @@ int run(const RunArgs& args) {
     write_shot_plot({"built-in synthetic shot", &trace, &a.processed, "input", "output", pick_marks(a)}, args.plot);
 
   if (args.json) {
-    nlohmann::json doc = shot_json("built-in synthetic shot", a);
+    nlohmann::ordered_json doc = shot_json("built-in synthetic shot", a);
     doc["scene"] = {{"kind", "synthetic"},
                     {"note", stand_in_note},
                     {"true_vs_m_s", b.vs_m_s},

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cctype>
 #include <stdexcept>
+#include <string_view>
 
 namespace benderlab::cli {
 namespace {
@@ -35,6 +36,30 @@ bool is_scope_file(const std::filesystem::path& p) {
   std::string ext = p.extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return ext == ".csv" || ext == ".txt" || ext == ".tsv" || ext == ".dat";
+}
+
+// Natural order: runs of digits compare as numbers, so shot2.csv comes before shot10.csv.
+bool natural_less(const std::string& a, const std::string& b) {
+  std::size_t i = 0, j = 0;
+  while (i < a.size() && j < b.size()) {
+    const bool da = std::isdigit(static_cast<unsigned char>(a[i])) != 0;
+    const bool db = std::isdigit(static_cast<unsigned char>(b[j])) != 0;
+    if (da && db) {
+      std::size_t ie = i, je = j;
+      while (ie < a.size() && std::isdigit(static_cast<unsigned char>(a[ie]))) ++ie;
+      while (je < b.size() && std::isdigit(static_cast<unsigned char>(b[je]))) ++je;
+      const std::string_view na = std::string_view(a).substr(i, ie - i), nb = std::string_view(b).substr(j, je - j);
+      const auto strip = [](std::string_view v) { return v.substr(std::min(v.find_first_not_of('0'), v.size())); };
+      const std::string_view sa = strip(na), sb = strip(nb);
+      if (sa.size() != sb.size()) return sa.size() < sb.size();
+      if (sa != sb) return sa < sb;
+      i = ie, j = je;
+    } else {
+      if (a[i] != b[j]) return a[i] < b[j];
+      ++i, ++j;
+    }
+  }
+  return a.size() - i < b.size() - j;
 }
 
 } // namespace
@@ -79,23 +104,26 @@ std::string TraceInput::resolve_output(const signal::Trace& trace) const {
   return resolve(trace, output_channel, "output");
 }
 
-std::vector<std::vector<std::filesystem::path>> collect_shots(const std::vector<std::string>& paths) {
+ShotList collect_shots(const std::vector<std::string>& paths) {
   std::vector<std::filesystem::path> files;
+  ShotList list;
   for (const auto& name : paths) {
     const std::filesystem::path p(name);
     if (std::filesystem::is_directory(p)) {
       std::vector<std::filesystem::path> found;
       for (const auto& entry : std::filesystem::recursive_directory_iterator(p))
         if (entry.is_regular_file() && is_scope_file(entry.path())) found.push_back(entry.path());
-      std::sort(found.begin(), found.end());
+      std::sort(found.begin(), found.end(),
+                [](const auto& x, const auto& y) { return natural_less(x.string(), y.string()); });
       files.insert(files.end(), found.begin(), found.end());
     } else if (std::filesystem::exists(p)) {
       files.push_back(p);
     } else {
-      throw std::runtime_error(name + ": no such file or folder");
+      list.missing.push_back(name);
     }
   }
-  return signal::io::group_shots(std::move(files));
+  list.shots = signal::io::group_shots(std::move(files));
+  return list;
 }
 
 std::string shot_name(const std::vector<std::filesystem::path>& files) {

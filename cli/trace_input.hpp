@@ -36,10 +36,15 @@ struct TraceInput {
   std::string resolve_output(const signal::Trace& trace) const;
 };
 
-// Files named on the command line, folders expanded to the scope files they hold (*.csv, *.txt,
-// *.tsv, *.dat, any case, recursively), then grouped into shots (Tektronix per-channel files
-// paired). Throws std::runtime_error naming a path that does not exist.
-std::vector<std::vector<std::filesystem::path>> collect_shots(const std::vector<std::string>& paths);
+// Files named on the command line, in the order given, folders expanded to the scope files they
+// hold (*.csv, *.txt, *.tsv, *.dat, any case, recursively, in natural order: s2 before s10), then
+// grouped into shots (Tektronix per-channel files paired). Paths that do not exist are listed
+// apart, so that a batch reports them and goes on.
+struct ShotList {
+  std::vector<std::vector<std::filesystem::path>> shots;
+  std::vector<std::string> missing;
+};
+ShotList collect_shots(const std::vector<std::string>& paths);
 
 std::string shot_name(const std::vector<std::filesystem::path>& files);
 

@@ -51,23 +51,29 @@ void check_same_time_base(const Trace& first, const Trace& other, const std::str
 } // namespace
 
 std::vector<std::vector<fs::path>> group_shots(std::vector<fs::path> files) {
-  std::map<std::pair<fs::path, std::string>, std::vector<std::pair<int, fs::path>>> per_channel;
-  std::vector<std::vector<fs::path>> shots;
+  // Shots keep the order in which their first file was given: the caller's order is the
+  // order of the stress steps, and only the caller knows it.
+  std::vector<std::vector<std::pair<int, fs::path>>> shots;
+  std::map<std::pair<fs::path, std::string>, std::size_t> tektronix_shot_index;
   for (fs::path& file : files) {
-    if (const auto tek = tektronix_channel_file(file))
-      per_channel[{file.parent_path(), tek->first}].emplace_back(tek->second, std::move(file));
-    else
-      shots.push_back({std::move(file)});
+    const auto tek = tektronix_channel_file(file);
+    if (!tek) {
+      shots.push_back({{0, std::move(file)}});
+      continue;
+    }
+    const auto [it, is_new] = tektronix_shot_index.try_emplace({file.parent_path(), tek->first}, shots.size());
+    if (is_new) shots.emplace_back();
+    shots[it->second].emplace_back(tek->second, std::move(file));
   }
-  for (auto& [shot, channel_files] : per_channel) {
-    std::sort(channel_files.begin(), channel_files.end());
+  std::vector<std::vector<fs::path>> grouped;
+  grouped.reserve(shots.size());
+  for (auto& channel_files : shots) {
+    std::sort(channel_files.begin(), channel_files.end()); // CH1, CH2, ... within a shot
     std::vector<fs::path> paths;
     for (auto& [channel, path] : channel_files) paths.push_back(std::move(path));
-    shots.push_back(std::move(paths));
+    grouped.push_back(std::move(paths));
   }
-  std::sort(shots.begin(), shots.end(),
-            [](const auto& a, const auto& b) { return a.front() < b.front(); });
-  return shots;
+  return grouped;
 }
 
 Trace read_shot(const std::vector<fs::path>& files, const ReadOptions& options) {

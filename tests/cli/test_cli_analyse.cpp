@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <fstream>
 
 using benderlab::signal::SyntheticShotOptions;
@@ -69,11 +70,59 @@ TEST_CASE("analyse reports every file and goes on past a bad one", "[cli]") {
   CHECK(std::filesystem::exists(dir / "plots" / "shot1.png"));
   CHECK(std::filesystem::exists(dir / "plots" / "shot2.png"));
   std::ifstream table(dir / "summary.csv");
-  std::string header, row1, row2, extra;
-  std::getline(table, header), std::getline(table, row1), std::getline(table, row2);
+  std::string header, row1, row2, row3, extra;
+  std::getline(table, header), std::getline(table, row1), std::getline(table, row2), std::getline(table, row3);
   CHECK(header.rfind("file,median_vs_m_s", 0) == 0);
   CHECK(row1.find("shot1.csv") != std::string::npos);
+  CHECK(row3.find("shot3.csv") != std::string::npos); // the failed file has its row, with the error
+  CHECK(row3.find("error: ") != std::string::npos);
   CHECK_FALSE(std::getline(table, extra));
+}
+
+TEST_CASE("analyse reports a missing path and analyses the others", "[cli]") {
+  ScratchFolder dir("missing");
+  write_shot(dir / "good.csv");
+  const CliResult r = run_cli("analyse /no/such/file.csv " + quoted(dir / "good.csv") + " --length 0.1 --density 1800 --json");
+  CHECK(r.exit_code == 1);
+  const auto j = nlohmann::json::parse(r.out);
+  CHECK(j["files"].size() == 1);
+  REQUIRE(j["errors"].size() == 1);
+  CHECK(j["errors"][0]["file"] == "/no/such/file.csv");
+}
+
+TEST_CASE("plots of same-named files in two folders do not overwrite each other", "[cli]") {
+  ScratchFolder dir("plotnames");
+  std::filesystem::create_directories(dir / "a"), std::filesystem::create_directories(dir / "b");
+  write_shot(dir / "a" / "scope.csv"), write_shot(dir / "b" / "scope.csv");
+  const CliResult r = run_cli("analyse " + quoted(dir / "a") + " " + quoted(dir / "b") +
+                              " --length 0.1 --density 1800 --plots " + quoted(dir / "plots"));
+  CHECK(r.exit_code == 0);
+  CHECK(std::filesystem::exists(dir / "plots" / "scope.png"));
+  CHECK(std::filesystem::exists(dir / "plots" / "scope_2.png"));
+}
+
+TEST_CASE("settings that cannot hold for any file are usage errors", "[cli]") {
+  ScratchFolder dir("badsettings");
+  write_shot(dir / "s.csv");
+  for (const char* extra : {"--window 0.002,0.001", "--bandpass 3000,1000", "--length -1", "--no-filter --causal"}) {
+    INFO(extra);
+    const CliResult r = run_cli("analyse " + quoted(dir / "s.csv") + " --length 0.1 --density 1800 " + extra);
+    CHECK(r.exit_code == 2);
+    CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+  }
+}
+
+TEST_CASE("steps follow natural file order within a folder", "[cli]") {
+  ScratchFolder dir("natural");
+  // s2 and s10 sort apart by characters, together by number: steps {s1, s2} and {s10, s11}.
+  write_shot(dir / "s1.csv", 0.5e-3), write_shot(dir / "s2.csv", 0.5e-3);
+  write_shot(dir / "s10.csv", 0.4e-3), write_shot(dir / "s11.csv", 0.4e-3);
+  const CliResult r = run_cli("analyse " + quoted(dir.path()) + " --length 0.1 --density 1800 --shots-per-step 2 --json");
+  REQUIRE(r.exit_code == 0);
+  const auto steps = nlohmann::json::parse(r.out)["steps"];
+  REQUIRE(steps.size() == 2);
+  CHECK(steps[0]["mean_median_vs_m_s"].get<double>() == Approx(200.0).epsilon(0.01));
+  CHECK(steps[1]["mean_median_vs_m_s"].get<double>() == Approx(250.0).epsilon(0.01));
 }
 
 TEST_CASE("analyse of a folder of many files shows progress on stderr", "[cli]") {

@@ -52,12 +52,21 @@ TEST_CASE("Tektronix channel files of one shot are grouped whatever their case",
   const auto shots = io::group_shots(
       {scope_fixture("f0007ch2.csv"), scope_fixture("rigol_sequence.csv"), scope_fixture("F0007CH1.CSV")});
   REQUIRE(shots.size() == 2);
-  // Ordered by first path: "F0007CH1.CSV" sorts before "rigol_sequence.csv".
+  // In the order of first appearance: the Tektronix pair (first seen as CH2) before the Rigol file.
   REQUIRE(shots[0].size() == 2);
   CHECK(shots[0][0].filename() == "F0007CH1.CSV");
   CHECK(shots[0][1].filename() == "f0007ch2.csv");
   REQUIRE(shots[1].size() == 1);
   CHECK(shots[1][0].filename() == "rigol_sequence.csv");
+}
+
+TEST_CASE("Shots keep the order in which their files were given", "[read][tektronix]") {
+  const auto shots = io::group_shots(
+      {scope_fixture("rigol_sequence.csv"), scope_fixture("F0007CH1.CSV"), scope_fixture("f0007ch2.csv")});
+  REQUIRE(shots.size() == 2);
+  CHECK(shots[0][0].filename() == "rigol_sequence.csv");
+  REQUIRE(shots[1].size() == 2);
+  CHECK(shots[1][0].filename() == "F0007CH1.CSV");
 }
 
 TEST_CASE("A Tektronix shot merges CH1 and CH2 files on one time base", "[read][tektronix]") {

@@ -11,8 +11,8 @@
 namespace benderlab::signal::io {
 
 // Groups files into shots: Tektronix per-channel files FnnnnCHk.CSV (any case) in the same folder
-// with the same nnnn form one shot, ordered by k; every other file is a shot of its own. Shots are
-// ordered by their first file's path.
+// with the same nnnn form one shot, ordered by k; every other file is a shot of its own. Shots keep
+// the order in which their first file appears in `files`.
 std::vector<std::vector<std::filesystem::path>>
 group_shots(std::vector<std::filesystem::path> files);
 
