@@ -3,5 +3,5 @@ add_executable(benderlab ${cli_sources})
 target_link_libraries(benderlab PRIVATE
   benderlab::signal benderlab::models benderlab::dem benderlab::waves
   CLI11::CLI11 nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus fmt::fmt
-  PkgConfig::PLPLOT benderlab_build_flags)
+  PkgConfig::PLPLOT GSL::gsl benderlab_build_flags)
 install(TARGETS benderlab RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -7,6 +7,7 @@ Command run_command();
 Command analyse_command();
 Command filter_command();
 Command inspect_command();
+Command unsat_command();
 
 const std::vector<Command>& all_commands() {
   static const std::vector<Command> commands = {
@@ -14,6 +15,7 @@ const std::vector<Command>& all_commands() {
       analyse_command(),
       filter_command(),
       inspect_command(),
+      unsat_command(),
   };
   return commands;
 }

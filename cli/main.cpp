@@ -4,6 +4,7 @@
 #include "command.hpp"
 
 #include <CLI/CLI.hpp>
+#include <gsl/gsl_errno.h>
 
 #include <exception>
 #include <iostream>
@@ -21,6 +22,8 @@ std::string one_line(std::string text) {
 } // namespace
 
 int main(int argc, char** argv) {
+  // GSL's default error handler aborts the process; the models check every status and throw.
+  gsl_set_error_handler_off();
   CLI::App app{"benderlab: virtual bender-element laboratory (clay DEM, virtual bender tests, "
                "signal analysis of real scope files, G0 models)"};
   app.set_version_flag("--version", std::string("benderlab ") + benderlab::version);

@@ -23,7 +23,7 @@ benderlab_add_test_program(dem benderlab::dem)
 benderlab_add_test_program(waves benderlab::waves Eigen3::Eigen)
 benderlab_add_test_program(cli benderlab::signal nlohmann_json::nlohmann_json)
 target_compile_definitions(test_cli PRIVATE BENDERLAB_CLI="$<TARGET_FILE:benderlab>"
-  BENDERLAB_VERSION="${PROJECT_VERSION}")
+  BENDERLAB_VERSION="${PROJECT_VERSION}" BENDERLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(test_cli benderlab)
 
 # Installs the build into a scratch prefix and builds a tiny project against it with
