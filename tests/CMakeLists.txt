@@ -21,7 +21,7 @@ benderlab_add_test_program(signal benderlab::signal)
 benderlab_add_test_program(models benderlab::models)
 benderlab_add_test_program(dem benderlab::dem)
 benderlab_add_test_program(waves benderlab::waves Eigen3::Eigen)
-benderlab_add_test_program(cli benderlab::signal nlohmann_json::nlohmann_json)
+benderlab_add_test_program(cli benderlab::signal benderlab::models nlohmann_json::nlohmann_json)
 target_compile_definitions(test_cli PRIVATE BENDERLAB_CLI="$<TARGET_FILE:benderlab>"
   BENDERLAB_VERSION="${PROJECT_VERSION}" BENDERLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(test_cli benderlab)

@@ -4,10 +4,13 @@
 #include "run_cli.hpp"
 #include "scratch_folder.hpp"
 
+#include "benderlab/models/specimen_water.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <cmath>
 #include <fstream>
+#include <vector>
 
 namespace {
 const std::string thesis_scene = std::string(BENDERLAB_SOURCE_DIR) + "/experiments/unsat/thesis_sand.toml";
@@ -71,4 +74,30 @@ TEST_CASE("a bad unsat scene names the file and what is wrong", "[cli][unsat]") 
   const CliResult missing = run_cli("unsat predict '" + (dir / "missing.toml").string() + "'");
   CHECK(missing.exit_code == 1);
   CHECK(missing.err.find("[specimen] porosity: missing") != std::string::npos);
+}
+
+TEST_CASE("unsat fit recovers Table 2.3 from water volumes generated with it", "[cli][unsat]") {
+  using namespace benderlab::models;
+  const Specimen specimen;
+  const RetentionModel truth = thesis_table_2_3(0.03, 0.96 * specimen.porosity);
+  ScratchFolder dir("unsat-fit");
+  {
+    std::ofstream csv(dir / "volumes.csv");
+    csv.precision(17);
+    csv << "reservoir_height_m,water_volume_m3,path\n";
+    const std::vector<double> drying{0.0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.8, 1.0, 1.3};
+    for (double h : drying) csv << h << "," << drying_water_volume_m3(specimen, truth, h) << ",drying\n";
+    const WettingStart start{1.3, 4};
+    for (double h : {1.0, 0.8, 0.6, 0.5, 0.4, 0.3, 0.2, 0.1, 0.0})
+      csv << h << "," << wetting_water_volume_m3(specimen, truth, start, h) << ",wetting\n";
+  }
+  const CliResult r = run_cli("unsat fit '" + (dir / "volumes.csv").string() + "' --theta-saturated " +
+                              std::to_string(truth.theta_saturated) + " --json");
+  REQUIRE(r.exit_code == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  CHECK(j["drying"]["alpha_per_kpa"]["value"].get<double>() == Approx(0.25).epsilon(1e-4));
+  CHECK(j["drying"]["n"]["value"].get<double>() == Approx(4.0).epsilon(1e-4));
+  CHECK(j["wetting"]["alpha_per_kpa"]["value"].get<double>() == Approx(0.12).epsilon(1e-3));
+  CHECK(j["wetting"]["n"]["value"].get<double>() == Approx(5.98).epsilon(1e-3));
+  CHECK(j["wetting"]["s_star_kpa"]["value"].get<double>() == Approx(-6.85).epsilon(1e-3));
 }
