@@ -1,13 +1,13 @@
 #include "shot_plot.hpp"
 
+#include "png_canvas.hpp"
+
 #include <plplot/plplot.h>
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <utility>
-#include <stdexcept>
-#include <system_error>
 
 namespace benderlab::cli {
 namespace {
@@ -100,24 +100,12 @@ void draw_legend(const ShotPlot& p) {
 } // namespace
 
 void write_shot_plot(const ShotPlot& p, const std::filesystem::path& png) {
-  const auto partial = std::filesystem::path(png).concat(".partial");
-  plsdev("pngcairo");
-  plsfnam(partial.c_str());
-  plspage(0.0, 0.0, 1200, 800, 0, 0);
-  set_palette();
-  plssub(1, 2);
-  plinit();
-  plschr(0.0, 0.8);
-  draw_panel(p, p.input_channel, true);
-  draw_panel(p, p.output_channel, false);
-  draw_legend(p);
-  plend();
-  std::error_code ec;
-  std::filesystem::rename(partial, png, ec);
-  if (ec) {
-    std::filesystem::remove(partial, ec);
-    throw std::runtime_error("could not write plot " + png.string());
-  }
+  render_png(png, {1200, 800, 2}, set_palette, [&] {
+    plschr(0.0, 0.8);
+    draw_panel(p, p.input_channel, true);
+    draw_panel(p, p.output_channel, false);
+    draw_legend(p);
+  });
 }
 
 } // namespace benderlab::cli

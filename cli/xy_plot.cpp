@@ -1,12 +1,12 @@
 #include "xy_plot.hpp"
 
+#include "png_canvas.hpp"
+
 #include <plplot/plplot.h>
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <stdexcept>
-#include <system_error>
 
 namespace benderlab::cli {
 namespace {
@@ -62,34 +62,23 @@ void write_xy_plot(const XyPlot& p, const std::filesystem::path& png) {
     for (double v : s.y) y.add(v);
   }
   x.pad(), y.pad();
-  const auto partial = std::filesystem::path(png).concat(".partial");
-  plsdev("pngcairo");
-  plsfnam(partial.c_str());
-  plspage(0.0, 0.0, 1100, 650, 0, 0);
-  set_palette();
-  plinit();
-  plschr(0.0, 0.85);
-  pladv(0);
-  plvpor(0.09, 0.68, 0.12, 0.9);
-  plwind(x.lo, x.hi, y.lo, y.hi);
-  plcol0(black);
-  plbox("bcnstg", 0.0, 0, "bcnstvg", 0.0, 0);
-  pllab(p.x_label.c_str(), p.y_label.c_str(), p.title.c_str());
-  for (std::size_t i = 0; i < p.series.size(); ++i) {
-    const auto& s = p.series[i];
-    plcol0(first_colour + static_cast<PLINT>(i % palette_size));
-    const auto n = static_cast<PLINT>(std::min(s.x.size(), s.y.size()));
-    if (s.markers) plstring(n, s.x.data(), s.y.data(), "#(728)");
-    else plline(n, s.x.data(), s.y.data());
-  }
-  draw_legend(p);
-  plend();
-  std::error_code ec;
-  std::filesystem::rename(partial, png, ec);
-  if (ec) {
-    std::filesystem::remove(partial, ec);
-    throw std::runtime_error("could not write plot " + png.string());
-  }
+  render_png(png, {1100, 650}, set_palette, [&] {
+    plschr(0.0, 0.85);
+    pladv(0);
+    plvpor(0.09, 0.68, 0.12, 0.9);
+    plwind(x.lo, x.hi, y.lo, y.hi);
+    plcol0(black);
+    plbox("bcnstg", 0.0, 0, "bcnstvg", 0.0, 0);
+    pllab(p.x_label.c_str(), p.y_label.c_str(), p.title.c_str());
+    for (std::size_t i = 0; i < p.series.size(); ++i) {
+      const auto& s = p.series[i];
+      plcol0(first_colour + static_cast<PLINT>(i % palette_size));
+      const auto n = static_cast<PLINT>(std::min(s.x.size(), s.y.size()));
+      if (s.markers) plstring(n, s.x.data(), s.y.data(), "#(728)");
+      else plline(n, s.x.data(), s.y.data());
+    }
+    draw_legend(p);
+  });
 }
 
 } // namespace benderlab::cli
