@@ -129,9 +129,8 @@ CrossCorrelationPicks cross_correlation_picks(const ShotSpectra& spectra,
     fill_pick(pick, spectra.dt_s(), around.subspan(j - 1, 3), lags.begin + j - 1, norm);
   };
 
-  std::size_t best = 1;
-  for (std::size_t j = 2; j + 1 < cc.size(); ++j)
-    if (magnitude(cc[j]) > magnitude(cc[best])) best = j;
+  const std::size_t best =
+      detail::first_largest({1, cc.size() - 1}, [&](std::size_t j) { return magnitude(cc[j]); });
   const double global = magnitude(cc[best]);
   if (global == 0.0) {
     picks.first_major.note = picks.global.note = "input and output are uncorrelated in the window";

@@ -1,6 +1,5 @@
 #include "benderlab/signal/cross_spectrum.hpp"
 
-#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <numbers>
@@ -8,6 +7,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "peak_search.hpp"
 #include "pick_support.hpp"
 
 namespace benderlab::signal {
@@ -93,13 +93,13 @@ struct Band {
 std::optional<Band> select_band(const AveragedSpectra& spectra, bool use_coherence,
                                 const CrossSpectrumOptions& options) {
   const std::size_t last = spectra.input.size() - 2;
-  std::size_t peak = 1;
-  for (std::size_t k = 2; k <= last; ++k)
-    if (spectra.input[k] > spectra.input[peak]) peak = k;
+  const detail::IndexRange bins{1, last + 1};
+  const std::size_t peak =
+      detail::first_largest(bins, [&](std::size_t k) { return spectra.input[k]; });
   // |X| >= fraction * peak  <=>  |X|^2 >= fraction^2 * peak^2, and the same for |Y|.
   const double fraction_squared = options.band_fraction * options.band_fraction;
-  const double output_peak = *std::max_element(
-      spectra.output.begin() + 1, spectra.output.begin() + static_cast<std::ptrdiff_t>(last) + 1);
+  const double output_peak =
+      detail::largest(bins, [&](std::size_t k) { return spectra.output[k]; });
   const auto usable = [&](std::size_t k) {
     return spectra.input[k] > 0.0 && spectra.input[k] >= fraction_squared * spectra.input[peak] &&
            spectra.output[k] > 0.0 && spectra.output[k] >= fraction_squared * output_peak &&

@@ -49,9 +49,8 @@ Pick first_main_peak(const ShotView& shot, const TravelTimeWindow& window,
 
   Pick pick = detail::unfound_pick(method);
   thread_local std::vector<double> input, output;
-  detail::subtract_baseline(shot.input, detail::pretrigger_noise(shot.input, shot).baseline, input);
-  detail::subtract_baseline(shot.output, detail::pretrigger_noise(shot.output, shot).baseline,
-                            output);
+  detail::subtract_baseline(shot.input, detail::pretrigger_baseline(shot.input, shot), input);
+  detail::subtract_baseline(shot.output, detail::pretrigger_baseline(shot.output, shot), output);
 
   const detail::IndexRange whole_input{0, input.size()};
   const double input_level = options.main_fraction * detail::max_abs(input, whole_input);

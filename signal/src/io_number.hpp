@@ -5,6 +5,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <string>
 #include <string_view>
 #include <system_error>
@@ -19,13 +20,61 @@ enum class NumberStatus {
   decimal_comma, // "1,5" where the decimal mark is '.'
 };
 
-// Parses the whole of [begin, end) after trimming blanks; on return begin/end delimit the trimmed
-// token (for messages). Inline because it runs once per cell.
-inline NumberStatus parse_number(const char*& begin, const char*& end, char decimal_mark,
-                                 double& value) noexcept {
+// Exact decimal parsing for the numbers 8- to 12-bit scopes write ("2.76e-01", "-00.018940000000"):
+// when the digits form an integer m <= 2^53 and the decimal exponent e has |e| <= 22, both m and
+// 10^|e| are exact doubles, so the one multiplication or division m * 10^e is correctly rounded:
+// the same double from_chars returns (Clinger's fast path), at a fraction of its cost.
+// Reads [+-]digits[.digits][(e|E)[+-]digits] from p on and returns where that stops, or nullptr,
+// leaving value alone, when the text there is not such a number or has too many digits or too
+// large an exponent: from_chars then decides.
+inline const char* parse_short_decimal(const char* p, const char* const end,
+                                       double& value) noexcept {
+  static constexpr double powers_of_ten[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
+                                             1e8,  1e9,  1e10, 1e11, 1e12, 1e13, 1e14, 1e15,
+                                             1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+  constexpr int max_digits = 19; // any 19-digit integer fits in 64 bits
+  constexpr int max_power = 22;
+  const auto is_digit = [](char c) { return c >= '0' && c <= '9'; };
+  // Signs are taken without a branch: they vary from sample to sample, so a branch would be
+  // mispredicted half of the time.
+  const bool negative = p != end && *p == '-';
+  p += p != end && (*p == '-' || *p == '+');
+  std::uint64_t mantissa = 0;
+  int digits = 0, exponent = 0;
+  for (; p != end && is_digit(*p); ++p, ++digits)
+    mantissa = 10 * mantissa + static_cast<unsigned>(*p - '0');
+  if (p != end && *p == '.')
+    for (++p; p != end && is_digit(*p); ++p, ++digits, --exponent)
+      mantissa = 10 * mantissa + static_cast<unsigned>(*p - '0');
+  if (digits == 0 || digits > max_digits || mantissa > (std::uint64_t{1} << 53)) return nullptr;
+  if (p != end && (*p == 'e' || *p == 'E')) {
+    ++p;
+    const bool negative_exponent = p != end && *p == '-';
+    p += p != end && (*p == '-' || *p == '+');
+    int written = 0, exponent_digits = 0;
+    for (; p != end && is_digit(*p) && exponent_digits < 4; ++p, ++exponent_digits)
+      written = 10 * written + (*p - '0');
+    if (exponent_digits == 0 || (p != end && is_digit(*p))) return nullptr;
+    exponent += negative_exponent ? -written : written;
+  }
+  if (exponent < -max_power || exponent > max_power) return nullptr;
+  const auto m = static_cast<double>(mantissa);
+  const double magnitude =
+      exponent < 0 ? m / powers_of_ten[-exponent] : m * powers_of_ten[exponent];
+  value = negative ? -magnitude : magnitude;
+  return p;
+}
+
+// Narrows [begin, end) to the text between leading and trailing blanks.
+inline void trim_blanks(const char*& begin, const char*& end) noexcept {
   while (begin != end && (*begin == ' ' || *begin == '\t')) ++begin;
   while (end != begin && (end[-1] == ' ' || end[-1] == '\t')) --end;
-  if (begin == end) return NumberStatus::empty;
+}
+
+// Parses the whole of the trimmed, non-empty token [begin, end) with from_chars, which knows every
+// notation and every digit count, and tells what is wrong with a token that is no number.
+inline NumberStatus parse_any_number(const char* begin, const char* end, char decimal_mark,
+                                     double& value) noexcept {
   const char* first = begin;
   if (*first == '+') {
     ++first; // from_chars takes '-' but not '+'
@@ -53,6 +102,16 @@ inline NumberStatus parse_number(const char*& begin, const char*& end, char deci
       return *parsed.ptr == ',' ? NumberStatus::decimal_comma : NumberStatus::not_a_number;
   }
   return std::isfinite(value) ? NumberStatus::ok : NumberStatus::not_finite;
+}
+
+// Parses the whole of [begin, end) after trimming blanks; on return begin/end delimit the trimmed
+// token (for messages). Inline because it runs once per cell.
+inline NumberStatus parse_number(const char*& begin, const char*& end, char decimal_mark,
+                                 double& value) noexcept {
+  trim_blanks(begin, end);
+  if (begin == end) return NumberStatus::empty;
+  if (decimal_mark == '.' && parse_short_decimal(begin, end, value) == end) return NumberStatus::ok;
+  return parse_any_number(begin, end, decimal_mark, value);
 }
 
 inline bool is_number(std::string_view text, char decimal_mark) noexcept {

@@ -3,13 +3,30 @@
 #include "io_number.hpp"
 
 #include <algorithm>
+#include <cstdint>
 #include <cstring>
 #include <optional>
 #include <string>
+#include <string_view>
 
 namespace benderlab::signal::io::detail {
 
 namespace {
+
+// Newlines in the text, counted in blocks of 255 bytes so that each block's count fits in 8 bits:
+// the compiler then compares and adds a whole vector of bytes at a time, where std::count widens
+// every byte to a 64-bit count and takes several times longer (on 10,000 rows, a fifth of reading).
+std::size_t count_newlines(std::string_view text) {
+  constexpr std::size_t block = 255;
+  std::size_t total = 0;
+  for (std::size_t at = 0; at < text.size(); at += block) {
+    const std::string_view part = text.substr(at, block);
+    std::uint8_t count = 0;
+    for (const char c : part) count = static_cast<std::uint8_t>(count + (c == '\n'));
+    total += count;
+  }
+  return total;
+}
 
 // A cell, as found while the row is read.
 struct CellRef {
@@ -54,7 +71,7 @@ private:
            "channel '" + layout_.channels[c].name + "'");
 
     const std::string_view data = in_.text.substr(std::min(layout_.data_offset, in_.text.size()));
-    const auto lines = static_cast<std::size_t>(std::count(data.begin(), data.end(), '\n')) + 1;
+    const std::size_t lines = count_newlines(data) + 1;
     for (std::vector<double>* column : target_)
       if (column != nullptr) column->reserve(lines);
   }
@@ -91,6 +108,14 @@ private:
   }
 
   template <bool Blanks>
+  bool ends_cell(char c) const noexcept {
+    if constexpr (Blanks)
+      return is_blank_char(c);
+    else
+      return c == in_.delimiter;
+  }
+
+  template <bool Blanks>
   void read_row(const char* const line_begin, const char* const line_end, std::size_t line) {
     const char* p = line_begin;
     if constexpr (Blanks)
@@ -98,13 +123,23 @@ private:
     bool complete = true;
     std::size_t field = 0;
     for (; field < target_.size(); ++field) {
-      const char* cell_end = p;
-      if constexpr (Blanks) {
-        while (cell_end != line_end && !is_blank_char(*cell_end)) ++cell_end;
-      } else {
-        while (cell_end != line_end && *cell_end != in_.delimiter) ++cell_end;
+      const char* cell_end = nullptr;
+      if (target_[field] != nullptr && decimal_ == '.') {
+        // Nearly every cell is a plain number right up to the delimiter: reading it in the pass
+        // that finds the cell's end halves the work per byte. Anything else (blanks, another
+        // notation, bad text) takes the general path, which also explains errors.
+        double value = 0.0;
+        const char* const stop = parse_short_decimal(p, line_end, value);
+        if (stop != nullptr && (stop == line_end || ends_cell<Blanks>(*stop))) {
+          target_[field]->push_back(value);
+          cell_end = stop;
+        }
       }
-      if (target_[field] != nullptr) complete &= store(field, p, cell_end, line_begin, line);
+      if (cell_end == nullptr) {
+        cell_end = p;
+        while (cell_end != line_end && !ends_cell<Blanks>(*cell_end)) ++cell_end;
+        if (target_[field] != nullptr) complete &= store(field, p, cell_end, line_begin, line);
+      }
       if (cell_end == line_end) {
         ++field;
         break;
@@ -126,11 +161,14 @@ private:
     ++columns_.rows;
   }
 
-  // Parses one wanted cell; false when it is an empty cell in a row allowed to be incomplete.
+  // Parses one wanted cell that read_row could not take as a plain short decimal; false
+  // when it is an empty cell in a row allowed to be incomplete.
   bool store(std::size_t field, const char* b, const char* e, const char* line_begin,
              std::size_t line) {
     double value = 0.0;
-    const NumberStatus status = parse_number(b, e, decimal_, value);
+    trim_blanks(b, e);
+    const NumberStatus status =
+        b == e ? NumberStatus::empty : parse_any_number(b, e, decimal_, value);
     if (status == NumberStatus::ok) {
       target_[field]->push_back(value);
       return true;

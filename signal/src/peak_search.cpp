@@ -18,18 +18,6 @@ RefinedPeak refine_peak(std::span<const double> x, std::size_t i) {
   return {static_cast<double>(i) + vertex.offset, vertex.value};
 }
 
-double max_abs(std::span<const double> x, IndexRange range) {
-  // Four running maxima break the compare-and-select dependency chain (the compiler may not
-  // reorder a floating-point max reduction itself); this runs on every sample of every pick.
-  double largest[4] = {0.0, 0.0, 0.0, 0.0};
-  std::size_t i = range.begin;
-  for (; i + 4 <= range.end; i += 4)
-    for (std::size_t lane = 0; lane < 4; ++lane)
-      largest[lane] = std::max(largest[lane], std::abs(x[i + lane]));
-  for (; i < range.end; ++i) largest[0] = std::max(largest[0], std::abs(x[i]));
-  return std::max(std::max(largest[0], largest[1]), std::max(largest[2], largest[3]));
-}
-
 std::optional<std::size_t> first_lobe_peak(std::span<const double> x, IndexRange range,
                                            double level, int sign) {
   const double s = sign;

@@ -1,6 +1,8 @@
 #pragma once
 // Peak location rules shared by the time-domain pickers and the spectrum: sub-sample refinement
 // by a parabola through three samples, and the "first lobe" rule behind the first main peak.
+#include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <optional>
 #include <span>
@@ -25,8 +27,35 @@ struct RefinedPeak {
 // Refines the extremum at sample i; a sample on the edge of the record is returned unrefined.
 RefinedPeak refine_peak(std::span<const double> x, std::size_t i);
 
+// Largest value(i) over the range, for values >= 0 that are not NaN (0 for an empty range). Four
+// running maxima break the compare-and-select dependency chain (the compiler may not reorder a
+// floating-point max reduction itself); this runs over every sample or bin of every pick.
+template <class Value>
+double largest(IndexRange range, Value value) {
+  double lane_max[4] = {0.0, 0.0, 0.0, 0.0};
+  std::size_t i = range.begin;
+  for (; i + 4 <= range.end; i += 4)
+    for (std::size_t lane = 0; lane < 4; ++lane)
+      lane_max[lane] = std::max(lane_max[lane], value(i + lane));
+  for (; i < range.end; ++i) lane_max[0] = std::max(lane_max[0], value(i));
+  return std::max(std::max(lane_max[0], lane_max[1]), std::max(lane_max[2], lane_max[3]));
+}
+
+// First index of the largest value(i) over a non-empty range (values as for largest()): the
+// index a scan keeping the first strict maximum finds, but found by the fast maximum and one
+// search for it, since that scan's index update is a dependency chain from element to element.
+template <class Value>
+std::size_t first_largest(IndexRange range, Value value) {
+  const double top = largest(range, value);
+  std::size_t i = range.begin;
+  while (value(i) != top) ++i;
+  return i;
+}
+
 // Largest |x| over the range (0 for an empty range).
-double max_abs(std::span<const double> x, IndexRange range);
+inline double max_abs(std::span<const double> x, IndexRange range) {
+  return largest(range, [x](std::size_t i) { return std::abs(x[i]); });
+}
 
 // First lobe of polarity `sign` (+1 or -1) that reaches `level` (> 0): starting at the first
 // sample in the range with sign * x >= level, the lobe runs until sign * x drops to 0 or the

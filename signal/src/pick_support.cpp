@@ -28,10 +28,36 @@ double median_in_place(std::vector<double>& values) {
   return median;
 }
 
+// Whether every sample is finite: v * 0 is 0 for a finite v and NaN otherwise, so a sum of those
+// is NaN exactly when some sample is not finite. Four partial sums, unlike a search that stops at
+// the first bad sample, run at the speed of memory; every picker checks both channels.
+bool all_finite(std::span<const double> channel) {
+  double sum[4] = {0.0, 0.0, 0.0, 0.0};
+  std::size_t i = 0;
+  for (; i + 4 <= channel.size(); i += 4)
+    for (std::size_t lane = 0; lane < 4; ++lane) sum[lane] += channel[i + lane] * 0.0;
+  for (; i < channel.size(); ++i) sum[0] += channel[i] * 0.0;
+  return !std::isnan(sum[0] + sum[1] + sum[2] + sum[3]);
+}
+
+// The pre-trigger samples copied into `scratch`; empty when there are too few for a noise floor.
+std::vector<double>& pretrigger_samples(std::span<const double> channel, const ShotView& shot) {
+  thread_local std::vector<double> scratch;
+  const double before = index_ceil((shot.trigger_s - shot.t0_s) / shot.dt_s);
+  const std::size_t count =
+      before <= 0.0
+          ? 0
+          : static_cast<std::size_t>(std::min(before, static_cast<double>(channel.size())));
+  const std::size_t usable = count < min_pretrigger_samples ? 0 : count;
+  scratch.assign(channel.begin(), channel.begin() + static_cast<std::ptrdiff_t>(usable));
+  return scratch;
+}
+
 } // namespace
 
 void require_finite_samples(std::string_view method, std::string_view name,
                             std::span<const double> channel) {
+  if (all_finite(channel)) return;
   const auto bad =
       std::find_if(channel.begin(), channel.end(), [](double v) { return !std::isfinite(v); });
   if (bad != channel.end())
@@ -80,17 +106,16 @@ void require_spectra(std::string_view method, const ShotSpectra& spectra) {
 }
 
 NoiseFloor pretrigger_noise(std::span<const double> channel, const ShotView& shot) {
-  const double before = index_ceil((shot.trigger_s - shot.t0_s) / shot.dt_s);
-  const std::size_t count =
-      before <= 0.0
-          ? 0
-          : static_cast<std::size_t>(std::min(before, static_cast<double>(channel.size())));
-  if (count < min_pretrigger_samples) return {};
-  thread_local std::vector<double> scratch;
-  scratch.assign(channel.begin(), channel.begin() + static_cast<std::ptrdiff_t>(count));
-  const double baseline = median_in_place(scratch);
-  for (double& v : scratch) v = std::abs(v - baseline);
-  return {baseline, 1.4826 * median_in_place(scratch), count};
+  std::vector<double>& samples = pretrigger_samples(channel, shot);
+  if (samples.empty()) return {};
+  const double baseline = median_in_place(samples);
+  for (double& v : samples) v = std::abs(v - baseline);
+  return {baseline, 1.4826 * median_in_place(samples), samples.size()};
+}
+
+double pretrigger_baseline(std::span<const double> channel, const ShotView& shot) {
+  std::vector<double>& samples = pretrigger_samples(channel, shot);
+  return samples.empty() ? 0.0 : median_in_place(samples);
 }
 
 void subtract_baseline(std::span<const double> channel, double baseline, std::vector<double>& out) {

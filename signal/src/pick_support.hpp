@@ -38,6 +38,8 @@ struct NoiseFloor {
   std::size_t samples = 0; // pre-trigger samples used; 0 when there were too few
 };
 NoiseFloor pretrigger_noise(std::span<const double> channel, const ShotView& shot);
+// Just NoiseFloor::baseline, for pickers that need no sigma (it costs a second median).
+double pretrigger_baseline(std::span<const double> channel, const ShotView& shot);
 
 // channel - baseline, into `out` (resized to the channel's length).
 void subtract_baseline(std::span<const double> channel, double baseline, std::vector<double>& out);

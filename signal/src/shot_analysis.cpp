@@ -3,10 +3,12 @@
 #include "benderlab/signal/shot_spectra.hpp"
 #include "benderlab/signal/spectrum.hpp"
 #include "benderlab/signal/stiffness.hpp"
+#include "peak_search.hpp"
 #include "pick_support.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 
 namespace benderlab::signal {
@@ -55,9 +57,8 @@ double receiver_snr_db(const Trace& corrected, const std::string& output, double
     return std::numeric_limits<double>::quiet_NaN();
   const std::span<const double> all(v);
   const auto after = all.subspan(split);
-  const auto peak = static_cast<std::size_t>(
-      std::max_element(after.begin(), after.end(), [](double a, double b) { return std::abs(a) < std::abs(b); }) -
-      after.begin());
+  const std::size_t peak =
+      detail::first_largest({0, after.size()}, [after](std::size_t i) { return std::abs(after[i]); });
   const auto half = static_cast<std::size_t>(std::ceil(1.0 / (received_hz * corrected.dt())));
   const std::size_t from = peak > half ? peak - half : 0, to = std::min(after.size(), peak + half + 1);
   const double noise = rms(all.first(split)), wave = rms(after.subspan(from, to - from));
@@ -107,9 +108,15 @@ ButterworthSpec thesis_lowpass(double input_frequency_hz) {
 
 ShotAnalysis analyse_shot(const Trace& trace, const AnalysisSettings& s) {
   validate(trace, s);
+  // Selecting copies both channels: not needed when the trace holds just them, in this order.
+  const auto& channels = trace.channels();
+  const bool just_the_pair =
+      channels.size() == 2 && channels[0].name == s.input_channel && channels[1].name == s.output_channel;
+  const std::optional<Trace> selected =
+      just_the_pair ? std::nullopt : std::optional(trace.select({s.input_channel, s.output_channel}));
   // Base line first, on its own: the receiver's signal-to-noise ratio is measured before any filter.
   const ProcessingSettings baseline_only{s.processing.baseline, std::nullopt, false};
-  ProcessedTrace corrected = process_trace(trace.select({s.input_channel, s.output_channel}), baseline_only,
+  ProcessedTrace corrected = process_trace(selected ? *selected : trace, baseline_only,
                                            std::numeric_limits<double>::quiet_NaN());
   // A causal filter's delay is reported at the drive frequency; only then is it needed this early.
   const bool delay_wanted = s.processing.filter && s.processing.causal_filter;

@@ -47,10 +47,10 @@ void ShotSpectra::compute(const ShotView& shot, const TravelTimeWindow& window) 
   const std::size_t samples = shot.input.size();
   const detail::IndexRange lags = detail::lag_range(samples, shot.dt_s, window);
   const detail::RealFft fft(detail::fft_good_size(samples + std::max<std::size_t>(lags.end, 1)));
-  buffers_->input_energy = transform(
-      shot.input, detail::pretrigger_noise(shot.input, shot).baseline, fft, buffers_->input);
-  buffers_->output_energy = transform(
-      shot.output, detail::pretrigger_noise(shot.output, shot).baseline, fft, buffers_->output);
+  buffers_->input_energy =
+      transform(shot.input, detail::pretrigger_baseline(shot.input, shot), fft, buffers_->input);
+  buffers_->output_energy =
+      transform(shot.output, detail::pretrigger_baseline(shot.output, shot), fft, buffers_->output);
   samples_ = samples;
   dt_s_ = shot.dt_s;
   fft_size_ = fft.size();

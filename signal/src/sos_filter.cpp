@@ -1,6 +1,7 @@
 #include "benderlab/signal/sos_filter.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <complex>
 #include <iterator>
@@ -41,22 +42,46 @@ private:
   double s1_, s2_;
 };
 
-// Runs the cascade over [first, last) in place, two sections per pass: their states then live
-// in registers, and the second section's work overlaps the first's next sample, which halves
-// the time of a latency-bound recursion. Each output still comes from the same operations in
-// the same order as scipy's sample-by-sample loop, so the result does not change.
-template <class Iterator>
-void run_cascade(const SosFilter& filter, const std::vector<SectionState>& initial, Iterator first,
-                 Iterator last) {
+// Initial state of every section, for each of `Lanes` signals filtered together.
+template <std::size_t Lanes>
+using LaneStates = std::array<std::vector<SectionState>, Lanes>;
+
+template <std::size_t Lanes>
+std::array<SectionRecursion, Lanes> recursions(const SosFilter& filter,
+                                               const LaneStates<Lanes>& initial,
+                                               std::size_t section) {
+  return [&]<std::size_t... lane>(std::index_sequence<lane...>) {
+    return std::array<SectionRecursion, Lanes>{
+        SectionRecursion(filter[section], initial[lane][section])...};
+  }(std::make_index_sequence<Lanes>());
+}
+
+// Runs the cascade in place over `length` samples from each lane's `first`, two sections per
+// pass and all lanes in one loop. A section's recursion is latency-bound: its states then live in
+// registers, and the second section's work, and every other lane's, overlaps the first's next
+// sample, so a pass costs little more than one recursion alone. Each output still comes from the
+// same operations in the same order as scipy's sample-by-sample loop, so the result does not
+// change.
+template <std::size_t Lanes, class Iterator>
+void run_cascade(const SosFilter& filter, const LaneStates<Lanes>& initial,
+                 std::array<Iterator, Lanes> first, std::size_t length) {
   std::size_t s = 0;
   for (; s + 1 < filter.size(); s += 2) {
-    SectionRecursion a(filter[s], initial[s]);
-    SectionRecursion b(filter[s + 1], initial[s + 1]);
-    for (Iterator it = first; it != last; ++it) *it = b.step(a.step(*it));
+    auto a = recursions(filter, initial, s);
+    auto b = recursions(filter, initial, s + 1);
+    for (std::size_t i = 0; i < length; ++i)
+      for (std::size_t lane = 0; lane < Lanes; ++lane) {
+        auto& x = first[lane][static_cast<std::ptrdiff_t>(i)];
+        x = b[lane].step(a[lane].step(x));
+      }
   }
   if (s < filter.size()) {
-    SectionRecursion a(filter[s], initial[s]);
-    for (Iterator it = first; it != last; ++it) *it = a.step(*it);
+    auto a = recursions(filter, initial, s);
+    for (std::size_t i = 0; i < length; ++i)
+      for (std::size_t lane = 0; lane < Lanes; ++lane) {
+        auto& x = first[lane][static_cast<std::ptrdiff_t>(i)];
+        x = a[lane].step(x);
+      }
   }
 }
 
@@ -92,21 +117,89 @@ std::vector<SectionState> scaled(std::vector<SectionState> state, double factor)
 
 // x with `edge` samples added at each end by point reflection about the end samples
 // (scipy's odd_ext), which keeps the value and slope continuous at the ends.
-std::vector<double> odd_extension(std::span<const double> x, std::size_t edge) {
+void odd_extension(std::span<const double> x, std::size_t edge, std::vector<double>& ext) {
   const std::size_t n = x.size();
-  std::vector<double> ext;
+  ext.clear();
   ext.reserve(n + 2 * edge);
   for (std::size_t j = edge; j >= 1; --j) ext.push_back(2.0 * x[0] - x[j]);
   ext.insert(ext.end(), x.begin(), x.end());
   for (std::size_t j = 1; j <= edge; ++j) ext.push_back(2.0 * x[n - 1] - x[n - 1 - j]);
-  return ext;
 }
 
-template <class Filtering> Trace filter_every_channel(const Trace& trace, Filtering filtering) {
+void require_padding(std::size_t samples, std::size_t edge) {
+  if (samples <= edge)
+    throw std::invalid_argument("sosfiltfilt: the signal has " + std::to_string(samples) +
+                                " samples but needs more than padlen = " + std::to_string(edge) +
+                                " (the odd edge padding on each side)");
+}
+
+// Channels of equal length, filtered `Lanes` at a time.
+template <std::size_t Lanes>
+using Signals = std::array<std::span<const double>, Lanes>;
+template <std::size_t Lanes>
+using Filtered = std::array<std::vector<double>, Lanes>;
+
+template <std::size_t Lanes>
+Filtered<Lanes> causal(const SosFilter& filter, const Signals<Lanes>& x) {
+  Filtered<Lanes> y;
+  std::array<std::vector<double>::iterator, Lanes> first;
+  for (std::size_t lane = 0; lane < Lanes; ++lane) {
+    y[lane].assign(x[lane].begin(), x[lane].end());
+    first[lane] = y[lane].begin();
+  }
+  LaneStates<Lanes> rest;
+  rest.fill(std::vector<SectionState>(filter.size()));
+  run_cascade<Lanes>(filter, rest, first, x.front().size());
+  return y;
+}
+
+template <std::size_t Lanes>
+Filtered<Lanes> zero_phase(const SosFilter& filter, const Signals<Lanes>& x, std::size_t edge) {
+  const std::size_t n = x.front().size();
+  require_padding(n, edge);
+  const std::vector<SectionState> steady = unit_step_steady_state(filter);
+  // The padded signals are scratch, reused from call to call: this runs thousands of times per
+  // second on long traces, where fresh allocations of this size cost more than the filter.
+  thread_local std::array<std::vector<double>, Lanes> ext;
+  LaneStates<Lanes> forward_start, backward_start;
+  std::array<std::vector<double>::iterator, Lanes> forward;
+  std::array<std::vector<double>::reverse_iterator, Lanes> backward;
+  for (std::size_t lane = 0; lane < Lanes; ++lane) {
+    odd_extension(x[lane], edge, ext[lane]);
+    forward_start[lane] = scaled(steady, ext[lane].front());
+    forward[lane] = ext[lane].begin();
+  }
+  run_cascade<Lanes>(filter, forward_start, forward, n + 2 * edge);
+  for (std::size_t lane = 0; lane < Lanes; ++lane) {
+    backward_start[lane] = scaled(steady, ext[lane].back());
+    backward[lane] = ext[lane].rbegin();
+  }
+  run_cascade<Lanes>(filter, backward_start, backward, n + 2 * edge);
+  Filtered<Lanes> y;
+  for (std::size_t lane = 0; lane < Lanes; ++lane) {
+    const auto body = ext[lane].begin() + static_cast<std::ptrdiff_t>(edge);
+    y[lane].assign(body, body + static_cast<std::ptrdiff_t>(n));
+  }
+  return y;
+}
+
+// Every channel through `filtering`, two channels per call where it can: two independent
+// recursions in one loop take hardly longer than one (see run_cascade).
+template <class Filtering>
+Trace filter_every_channel(const Trace& trace, Filtering filtering) {
+  const std::vector<Channel>& in = trace.channels();
   std::vector<Channel> filtered;
-  filtered.reserve(trace.channels().size());
-  for (const Channel& c : trace.channels())
-    filtered.push_back({c.name, c.unit, filtering(std::span<const double>(c.values))});
+  filtered.reserve(in.size());
+  std::size_t c = 0;
+  for (; c + 1 < in.size(); c += 2) {
+    auto [first, second] = filtering(Signals<2>{in[c].values, in[c + 1].values});
+    filtered.push_back({in[c].name, in[c].unit, std::move(first)});
+    filtered.push_back({in[c + 1].name, in[c + 1].unit, std::move(second)});
+  }
+  if (c < in.size()) {
+    auto [only] = filtering(Signals<1>{in[c].values});
+    filtered.push_back({in[c].name, in[c].unit, std::move(only)});
+  }
   return trace.with_channels(std::move(filtered));
 }
 
@@ -114,9 +207,7 @@ template <class Filtering> Trace filter_every_channel(const Trace& trace, Filter
 
 std::vector<double> sosfilt(const SosFilter& filter, std::span<const double> x) {
   require_sections(filter, "sosfilt");
-  std::vector<double> y(x.begin(), x.end());
-  run_cascade(filter, std::vector<SectionState>(filter.size()), y.begin(), y.end());
-  return y;
+  return std::move(causal<1>(filter, {x}).front());
 }
 
 std::size_t default_padlen(const SosFilter& filter) {
@@ -134,29 +225,17 @@ std::size_t default_padlen(const SosFilter& filter) {
 std::vector<double> sosfiltfilt(const SosFilter& filter, std::span<const double> x,
                                 std::optional<std::size_t> padlen) {
   require_sections(filter, "sosfiltfilt");
-  const std::size_t edge = padlen ? *padlen : default_padlen(filter);
-  if (x.size() <= edge)
-    throw std::invalid_argument("sosfiltfilt: the signal has " + std::to_string(x.size()) +
-                                " samples but needs more than padlen = " + std::to_string(edge) +
-                                " (the odd edge padding on each side)");
-  const std::vector<SectionState> steady = unit_step_steady_state(filter);
-  std::vector<double> ext = odd_extension(x, edge);
-  run_cascade(filter, scaled(steady, ext.front()), ext.begin(), ext.end());
-  run_cascade(filter, scaled(steady, ext.back()), ext.rbegin(), ext.rend());
-  // Dropping the padding in place keeps this at one allocation per call (it runs thousands of
-  // times per second on long traces, where allocations of this size cost more than the filter).
-  ext.erase(ext.begin(), ext.begin() + static_cast<std::ptrdiff_t>(edge));
-  ext.resize(x.size());
-  return ext;
+  return std::move(zero_phase<1>(filter, {x}, padlen ? *padlen : default_padlen(filter)).front());
 }
 
 Trace filter_causal(const Trace& trace, const SosFilter& filter) {
-  return filter_every_channel(trace, [&](std::span<const double> x) { return sosfilt(filter, x); });
+  require_sections(filter, "sosfilt");
+  return filter_every_channel(trace, [&](const auto& x) { return causal(filter, x); });
 }
 
 Trace filter_zero_phase(const Trace& trace, const SosFilter& filter) {
-  return filter_every_channel(trace,
-                              [&](std::span<const double> x) { return sosfiltfilt(filter, x); });
+  const std::size_t edge = default_padlen(filter);
+  return filter_every_channel(trace, [&](const auto& x) { return zero_phase(filter, x, edge); });
 }
 
 FrequencyResponse frequency_response(const SosFilter& filter, double frequency_hz,

@@ -17,9 +17,8 @@ DominantFrequency spectral_peak(std::span<const std::complex<double>> spectrum, 
                                 double dt_s) {
   // The peak is searched on |X|^2 (no square root per bin); only the three bins the parabola
   // needs are turned into amplitudes.
-  std::size_t peak = 1;
-  for (std::size_t k = 2; k < spectrum.size(); ++k)
-    if (std::norm(spectrum[k]) > std::norm(spectrum[peak])) peak = k;
+  const std::size_t peak = detail::first_largest(
+      {1, spectrum.size()}, [spectrum](std::size_t k) { return std::norm(spectrum[k]); });
   DominantFrequency result;
   if (std::norm(spectrum[peak]) == 0.0) {
     result.note = "channel is constant: no spectral peak";
