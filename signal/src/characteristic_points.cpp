@@ -36,14 +36,17 @@ struct Crossing {
   int sign;           // sign of the deflection
 };
 
-// First sample in the range with |x| >= threshold, the crossing interpolated linearly from the
-// sample before it.
+// First sample in the range where |x| rises to the threshold from below it, the crossing
+// interpolated linearly from the sample before. A channel already deflected when the range opens
+// has not arrived there: its crossing is the next rise, and the interpolation always has
+// before < threshold <= at (no division by zero on a clipped, flat-topped record).
 std::optional<Crossing> first_crossing(std::span<const double> x, detail::IndexRange range,
                                        double threshold) {
   for (std::size_t i = range.begin; i < range.end; ++i) {
     if (std::abs(x[i]) < threshold) continue;
     const int sign = x[i] < 0.0 ? -1 : 1;
     if (i == 0) return Crossing{i, 0.0, sign};
+    if (std::abs(x[i - 1]) >= threshold) continue;
     const double before = sign * x[i - 1];
     const double at = sign * x[i];
     return Crossing{i, static_cast<double>(i - 1) + (threshold - before) / (at - before), sign};
@@ -180,10 +183,19 @@ CharacteristicPoints characteristic_points(const ShotView& shot, const TravelTim
       pick.note = "input " + in.missing;
       continue;
     }
+    const double input_time_s = from_start ? input_start_s : detail::time_at(shot, *input_index[k]);
+    const double output_time_s = detail::time_at(shot, *output_index[k]);
+    // The output search starts at the input's start; timed from a later input point, a pick
+    // can fall outside the admissible travel times and is then not one.
+    if (output_time_s - input_time_s < window.min_s || output_time_s - input_time_s > window.max_s) {
+      pick.note = "travel time " + detail::brief_number(output_time_s - input_time_s) +
+                  " s lies outside the travel-time window";
+      continue;
+    }
     pick.found = true;
-    pick.input_time_s = from_start ? input_start_s : detail::time_at(shot, *input_index[k]);
-    pick.output_time_s = detail::time_at(shot, *output_index[k]);
-    pick.travel_time_s = pick.output_time_s - pick.input_time_s;
+    pick.input_time_s = input_time_s;
+    pick.output_time_s = output_time_s;
+    pick.travel_time_s = output_time_s - input_time_s;
     pick.polarity = out.deflection->sign * in.deflection->sign;
     pick.quality = quality;
     pick.note = found_note[k];

@@ -41,10 +41,17 @@ void validate(const Trace& trace, const AnalysisSettings& s) {
     throw std::invalid_argument("analysis: input and output are the same channel '" + s.input_channel + "'");
 }
 
-double rms(std::span<const double> v) {
+// Root mean square of v - offset.
+double rms_about(std::span<const double> v, double offset) {
   double sum = 0.0;
-  for (double x : v) sum += x * x;
+  for (double x : v) sum += (x - offset) * (x - offset);
   return v.empty() ? 0.0 : std::sqrt(sum / static_cast<double>(v.size()));
+}
+
+double mean(std::span<const double> v) {
+  double sum = 0.0;
+  for (double x : v) sum += x;
+  return sum / static_cast<double>(v.size());
 }
 
 // 20 log10(signal RMS / noise RMS) of the base-line-corrected, unfiltered output. Noise: the
@@ -56,12 +63,14 @@ double receiver_snr_db(const Trace& corrected, const std::string& output, double
   if (split < 2 || split >= v.size() || !std::isfinite(received_hz) || !(received_hz > 0.0))
     return std::numeric_limits<double>::quiet_NaN();
   const std::span<const double> all(v);
-  const auto after = all.subspan(split);
+  const auto before = all.first(split), after = all.subspan(split);
+  // Measured about the pre-trigger mean even when the base line is left alone: an offset is not noise.
+  const double offset = mean(before);
   const std::size_t peak =
-      detail::first_largest({0, after.size()}, [after](std::size_t i) { return std::abs(after[i]); });
+      detail::first_largest({0, after.size()}, [after, offset](std::size_t i) { return std::abs(after[i] - offset); });
   const auto half = static_cast<std::size_t>(std::ceil(1.0 / (received_hz * corrected.dt())));
   const std::size_t from = peak > half ? peak - half : 0, to = std::min(after.size(), peak + half + 1);
-  const double noise = rms(all.first(split)), wave = rms(after.subspan(from, to - from));
+  const double noise = rms_about(before, offset), wave = rms_about(after.subspan(from, to - from), offset);
   if (noise == 0.0) return std::numeric_limits<double>::infinity();
   return 20.0 * std::log10(wave / noise);
 }
@@ -84,6 +93,15 @@ std::vector<Pick> run_pickers(const ShotView& view, const ShotSpectra& spectra, 
   return picks;
 }
 
+// Methods that see the output inverted against those that see it in phase: one of them has
+// picked the wrong lobe, or the receiver is wired the other way round (--polarity).
+void flag_polarity_disagreement(const std::vector<MethodResult>& methods, std::vector<std::string>& flags) {
+  bool positive = false, negative = false;
+  for (const auto& m : methods)
+    if (m.pick.found) positive |= m.pick.polarity > 0, negative |= m.pick.polarity < 0;
+  if (positive && negative) flags.push_back("polarity_disagrees");
+}
+
 void flag_near_field(const char* which, double ratio, std::vector<std::string>& flags) {
   if (!std::isfinite(ratio)) return;
   if (ratio < near_field_unusable_ratio)
@@ -91,6 +109,9 @@ void flag_near_field(const char* which, double ratio, std::vector<std::string>& 
   else if (ratio < near_field_reliable_ratio)
     flags.push_back(std::string("near_field_") + which + "_below_3.33");
 }
+
+// Methods that disagree by more than this (max - min over the median) deserve a look.
+constexpr double method_spread_warning_percent = 10.0;
 
 } // namespace
 
@@ -126,8 +147,9 @@ ShotAnalysis analyse_shot(const Trace& trace, const AnalysisSettings& s) {
   const ProcessingSettings filter_only{BaselineCorrection::none, s.processing.filter, s.processing.causal_filter};
   ProcessedTrace filtered = process_trace(corrected.trace, filter_only, delay_hz);
 
-  ShotAnalysis result{std::move(filtered.trace), {}, {}, {}, {}, {}, {}, {}, {}, {}, std::move(corrected.flags),
-                      std::move(corrected.notes)};
+  ShotAnalysis result(std::move(filtered.trace));
+  result.flags = std::move(corrected.flags);
+  result.notes = std::move(corrected.notes);
   result.notes.insert(result.notes.end(), filtered.notes.begin(), filtered.notes.end());
   const ShotView view = shot_view(result.processed, s.input_channel, s.output_channel);
   // One set of spectra serves the dominant frequencies and both lag-based pickers; reusing its
@@ -165,8 +187,13 @@ ShotAnalysis analyse_shot(const Trace& trace, const AnalysisSettings& s) {
   if (!found_vs.empty()) {
     result.median_vs_m_s = median(found_vs);
     result.median_g0_pa = small_strain_shear_modulus(s.density_kg_m3, result.median_vs_m_s);
-    const auto [lo, hi] = std::minmax_element(found_vs.begin(), found_vs.end());
-    result.method_spread_percent = 100.0 * (*hi - *lo) / result.median_vs_m_s;
+    if (found_vs.size() >= 2) { // one method has no spread to report, not a spread of 0
+      const auto [lo, hi] = std::minmax_element(found_vs.begin(), found_vs.end());
+      result.method_spread_percent = 100.0 * (*hi - *lo) / result.median_vs_m_s;
+      if (result.method_spread_percent > method_spread_warning_percent)
+        result.flags.push_back("methods_disagree_above_10_percent");
+    }
+    flag_polarity_disagreement(result.methods, result.flags);
     result.l_over_lambda_input =
         travel_length_over_wavelength(s.travel_length_m, result.median_vs_m_s, result.input_frequency_hz);
     result.l_over_lambda_received =
@@ -183,7 +210,8 @@ StepAnalysis summarise_step(std::span<const ShotAnalysis> shots, const AnalysisS
   StepAnalysis step;
   if (shots.empty()) throw std::invalid_argument("step summary of no shots");
   for (std::size_t k = 0; k < shots.front().methods.size(); ++k) {
-    StepMethodSummary summary{shots.front().methods[k].pick.method, 0, {}, {}};
+    StepMethodSummary summary;
+    summary.method = shots.front().methods[k].pick.method;
     std::vector<double> vs;
     for (const auto& shot : shots)
       if (k < shot.methods.size() && std::isfinite(shot.methods[k].vs_m_s)) vs.push_back(shot.methods[k].vs_m_s);

@@ -2,6 +2,8 @@
 
 #include "benderlab/signal/shot_analysis.hpp"
 #include "benderlab/signal/synthetic_shot.hpp"
+#include "benderlab/signal/baseline.hpp"
+#include "benderlab/signal/sos_filter.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -95,10 +97,74 @@ TEST_CASE("a causal filter is noted with its delay and applied to both channels"
     return n.find("causal") != std::string::npos && n.find("delays") != std::string::npos;
   });
   CHECK(noted);
-  // The same filter on both channels: the cross-correlation travel time is unchanged.
-  const auto& cc = a.methods[4];
-  REQUIRE(cc.pick.method == "cross_correlation_first_major");
-  CHECK(cc.vs_m_s == Approx(200.0).epsilon(0.01));
+  // The same filter on both channels, exactly: the processed input is the causally filtered input.
+  const Trace raw = shot(0.5e-3);
+  const Trace expected = filter_causal(subtract_pretrigger_mean(raw, 0.0), design_butterworth(thesis_lowpass(5e3), 1e6));
+  for (const char* channel : {"input", "output"}) {
+    const auto& got = a.processed.channel(channel).values;
+    const auto& want = expected.channel(channel).values;
+    REQUIRE(got.size() == want.size());
+    for (std::size_t i = 0; i < got.size(); i += 97) CHECK(got[i] == Approx(want[i]).margin(1e-12));
+  }
+}
+
+TEST_CASE("a shot without any travel time reports no numbers rather than zeros", "[analysis]") {
+  AnalysisSettings s = settings(0.1);
+  s.system_delay_s = 2e-3; // longer than every pick: no positive travel time is left
+  const ShotAnalysis a = analyse_shot(shot(0.5e-3), s);
+  CHECK(std::isnan(a.median_vs_m_s));
+  CHECK(std::isnan(a.median_g0_pa));
+  CHECK(std::isnan(a.method_spread_percent));
+  CHECK(std::isnan(a.l_over_lambda_input));
+  CHECK(has_flag(a, "no_travel_time"));
+  const std::vector<ShotAnalysis> shots{a, a};
+  const StepAnalysis step = summarise_step(shots, s);
+  CHECK(std::isnan(step.mean_median_vs_m_s));
+  CHECK(std::isnan(step.methods.front().mean_vs_m_s));
+}
+
+TEST_CASE("an inverted receiver is flagged when the methods disagree on polarity", "[analysis]") {
+  SyntheticShotOptions o;
+  o.path.travel_time_s = 0.5e-3;
+  o.path.gain = -1e-3; // receiver wired the other way round
+  const ShotAnalysis a = analyse_shot(synthetic_shot(o), settings(0.1));
+  CHECK(has_flag(a, "polarity_disagrees"));
+  AnalysisSettings either = settings(0.1);
+  either.first_main_peak.polarity = PolarityRule::either;
+  const ShotAnalysis b = analyse_shot(synthetic_shot(o), either);
+  CHECK(b.methods[0].vs_m_s == Approx(200.0).epsilon(0.01)); // first main peak of either sign
+}
+
+TEST_CASE("a DC offset left in the record does not count as receiver noise", "[analysis]") {
+  const Trace clean = shot(0.5e-3, 30.0);
+  std::vector<Channel> offset = clean.channels();
+  for (double& v : offset[1].values) v += 0.5; // 500 mV offset on a 1 mV receiver signal
+  AnalysisSettings s = settings(0.1);
+  s.processing.baseline = BaselineCorrection::none;
+  const double with_offset = analyse_shot(clean.with_channels(offset), s).receiver_snr_db;
+  const double without = analyse_shot(clean, settings(0.1)).receiver_snr_db;
+  CHECK(with_offset == Approx(without).margin(0.01));
+}
+
+TEST_CASE("a clipped receiver never gives an infinite first deflection", "[analysis]") {
+  const Trace clean = shot(0.5e-3);
+  std::vector<Channel> clipped = clean.channels();
+  const double limit = 0.3e-3; // the receiver saturates at 30 % of its peak
+  for (double& v : clipped[1].values) v = std::clamp(v, -limit, limit);
+  const ShotAnalysis a = analyse_shot(clean.with_channels(clipped), settings(0.1));
+  for (const auto& m : a.methods)
+    if (m.pick.found) CHECK(std::isfinite(m.travel_time_s));
+}
+
+TEST_CASE("characteristic points outside the travel-time window are not picks", "[analysis]") {
+  AnalysisSettings s = settings(0.1);
+  s.window = {0.52e-3, 2e-3}; // the true travel time, 0.5 ms, is excluded
+  const ShotAnalysis a = analyse_shot(shot(0.5e-3), s);
+  // Sub-sample refinement may move a peak up to half a sample (1 us here) past the window edge.
+  for (const auto& m : a.methods) {
+    INFO(m.pick.method << ": " << m.pick.note);
+    if (m.pick.found) CHECK(m.pick.travel_time_s >= 0.52e-3 - 0.5e-6);
+  }
 }
 
 TEST_CASE("analysis settings are validated with the value at fault", "[analysis]") {

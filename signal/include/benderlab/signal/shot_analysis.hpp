@@ -17,6 +17,7 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace benderlab::signal {
@@ -58,6 +59,9 @@ struct MethodResult {
 };
 
 struct ShotAnalysis {
+  // Every number starts as NaN ("no result"), never 0.
+  explicit ShotAnalysis(Trace processed_trace) : processed(std::move(processed_trace)) {}
+
   Trace processed;                   // the analysed channels, base-line corrected and filtered
   std::vector<MethodResult> methods; // in the order of travel_time_methods()
   double median_vs_m_s = std::numeric_limits<double>::quiet_NaN();
