@@ -15,8 +15,7 @@ enum class BaselineShape { constant, straight_line };
 
 std::size_t samples_before_trigger(const Trace& trace, double trigger_time_s) {
   std::size_t count = 0;
-  if (std::isfinite(trigger_time_s))
-    while (count < trace.size() && trace.time(count) < trigger_time_s) ++count;
+  if (std::isfinite(trigger_time_s)) count = trace.samples_before(trigger_time_s);
   if (count < 2) {
     std::ostringstream msg;
     msg << "baseline: " << count << " sample(s) before the trigger at t = " << trigger_time_s

@@ -42,9 +42,7 @@ const char* band_name(FilterBand band) {
 } // namespace
 
 std::size_t pretrigger_sample_count(const Trace& t) {
-  const double trigger_s = t.source().trigger_time_s.value_or(0.0);
-  if (trigger_s <= t.t0()) return 0;
-  return std::min(t.size(), static_cast<std::size_t>(std::ceil((trigger_s - t.t0()) / t.dt())));
+  return t.samples_before(t.source().trigger_time_s.value_or(0.0));
 }
 
 ProcessedTrace process_trace(const Trace& trace, const ProcessingSettings& s, double delay_frequency_hz) {

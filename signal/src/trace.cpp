@@ -1,5 +1,6 @@
 #include "benderlab/signal/trace.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -37,6 +38,16 @@ const Channel& Trace::channel(std::string_view name) const {
   for (const auto& c : channels_) present += (present.empty() ? "" : ", ") + c.name;
   throw std::out_of_range("trace: no channel named '" + std::string(name) + "' (channels: " +
                           present + ")");
+}
+
+std::size_t Trace::samples_before(double time_s) const {
+  if (!(time_s > t0_)) return 0;
+  const double estimate = std::min(std::ceil((time_s - t0_) / dt_), static_cast<double>(size()));
+  // The division may round either way: settle on the count that time() itself agrees with.
+  auto count = static_cast<std::size_t>(estimate);
+  while (count > 0 && !(time(count - 1) < time_s)) --count;
+  while (count < size() && time(count) < time_s) ++count;
+  return count;
 }
 
 bool Trace::has_channel(std::string_view name) const {

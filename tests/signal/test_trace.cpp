@@ -35,3 +35,13 @@ TEST_CASE("Trace operations return new traces and leave the original alone", "[t
   CHECK(shifted.time(1) == 5.5);
   CHECK(t.time(1) == 1.0);
 }
+
+TEST_CASE("samples before a time count exactly, also on a sample", "[trace]") {
+  const Trace t(-1e-3, 1e-4, {{"a", "V", std::vector<double>(20, 0.0)}});
+  CHECK(t.samples_before(-2e-3) == 0);
+  CHECK(t.samples_before(-1e-3) == 0);  // the first sample is not before itself
+  CHECK(t.samples_before(0.0) == 10);   // t = 0 is sample 10 (t0 + 10 dt)
+  CHECK(t.samples_before(1e-9) == 11);
+  CHECK(t.samples_before(1.0) == 20);
+  for (std::size_t i = 0; i < 20; ++i) CHECK(t.samples_before(t.time(i)) == i);
+}

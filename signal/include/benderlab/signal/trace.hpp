@@ -36,6 +36,9 @@ public:
   std::size_t size() const { return channels_.front().values.size(); }
   double time(std::size_t i) const { return t0_ + static_cast<double>(i) * dt_; }
   double duration() const { return static_cast<double>(size()) * dt_; }
+  // How many samples lie strictly before time_s (0 for NaN): the pre-trigger record of a trigger
+  // at time_s. Exact for any time, also one that falls on a sample.
+  std::size_t samples_before(double time_s) const;
 
   const std::vector<Channel>& channels() const { return channels_; }
   const Channel& channel(std::size_t index) const;
