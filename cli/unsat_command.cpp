@@ -17,6 +17,8 @@
 #include <fmt/core.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -118,8 +120,24 @@ int run_predict(const UnsatArgs& a) {
     saw.x.push_back(1e2 * st.reservoir_height_m), saw.y.push_back(g_saw / 1e6);
     ohv.x.push_back(1e2 * st.reservoir_height_m), ohv.y.push_back(g_ohv / 1e6);
   }
+  // Measured G0 against the bounds of the step at the same path and reservoir height.
   XySeries measured{"measured", {}, {}, true};
-  for (const auto& m : scene.measured) measured.x.push_back(1e2 * m.reservoir_height_m), measured.y.push_back(m.g0_pa / 1e6);
+  json measured_rows = json::array();
+  std::size_t inside = 0;
+  for (const auto& m : scene.measured) {
+    measured.x.push_back(1e2 * m.reservoir_height_m), measured.y.push_back(m.g0_pa / 1e6);
+    json row = {{"path", m.path == models::HydraulicPath::drying ? "drying" : "wetting"},
+                {"reservoir_height_m", m.reservoir_height_m},
+                {"g0_pa", m.g0_pa}};
+    for (const auto& st : steps)
+      if (st.path == m.path && std::abs(st.reservoir_height_m - m.reservoir_height_m) < 1e-9) {
+        const double lo = std::min(st.bottom.g0_pa, st.top.g0_pa), hi = std::max(st.bottom.g0_pa, st.top.g0_pa);
+        row["within_bounds"] = m.g0_pa >= lo && m.g0_pa <= hi;
+        row["error_to_nearest_bound_percent"] = m.g0_pa < lo ? 100.0 * (m.g0_pa - lo) / lo : m.g0_pa > hi ? 100.0 * (m.g0_pa - hi) / hi : 0.0;
+        inside += m.g0_pa >= lo && m.g0_pa <= hi;
+      }
+    measured_rows.push_back(std::move(row));
+  }
   if (!a.table.empty()) write_text(a.table, csv);
   if (!a.plots.empty()) {
     std::filesystem::create_directories(a.plots);
@@ -133,9 +151,13 @@ int run_predict(const UnsatArgs& a) {
                     {"meniscus_stress_pa", scene.g0.meniscus_stress_pa},
                     {"g0_sat_pa", scene.g0_sat_pa},
                     {"g0_res_pa", scene.g0_res_pa},
-                    {"steps", rows}};
+                    {"steps", rows},
+                    {"measured", measured_rows}};
   std::string text = fmt::format("{}: kn0 = {:.6g} N/m^1.5, meniscus stress = {:.4g} kPa\n", scene.title,
                                  scene.g0.kn0, scene.g0.meniscus_stress_pa / 1e3);
+  if (!scene.measured.empty())
+    text += fmt::format("  {} of {} measured G0 inside the model's bounds (at a step of the same path and height)\n", inside,
+                        scene.measured.size());
   for (const auto& r : rows)
     text += fmt::format("  {:<8} H = {:6.3f} m  G0 {:7.2f} .. {:7.2f} MPa   (Sawangsuriya {:7.2f}, Oh & Vanapalli {:7.2f})\n",
                         r["path"].get<std::string>(), r["reservoir_height_m"].get<double>(),

@@ -10,6 +10,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <sstream>
 #include <vector>
 
 namespace {
@@ -100,4 +101,25 @@ TEST_CASE("unsat fit recovers Table 2.3 from water volumes generated with it", "
   CHECK(j["wetting"]["alpha_per_kpa"]["value"].get<double>() == Approx(0.12).epsilon(1e-3));
   CHECK(j["wetting"]["n"]["value"].get<double>() == Approx(5.98).epsilon(1e-3));
   CHECK(j["wetting"]["s_star_kpa"]["value"].get<double>() == Approx(-6.85).epsilon(1e-3));
+}
+
+TEST_CASE("unsat predict compares measured G0 with the model's bounds", "[cli][unsat]") {
+  ScratchFolder dir("unsat-measured");
+  std::stringstream base;
+  base << std::ifstream(thesis_scene).rdbuf();
+  std::string scene = base.str();
+  // One value far above any bound, one at the first drying step's bounds' midpoint (computed below).
+  scene += "\n[[measured]]\npath = \"drying\"\nreservoir_height_m = 0.4\ng0_pa = 1.0e9\n";
+  { std::ofstream(dir / "scene.toml") << scene; }
+  const auto plain = nlohmann::json::parse(run_cli("unsat predict '" + (dir / "scene.toml").string() + "' --json").out);
+  const auto& step = plain["steps"][4]; // drying at 0.4 m
+  REQUIRE(step["reservoir_height_m"].get<double>() == Approx(0.4));
+  const double mid = 0.5 * (step["bottom"]["g0_pa"].get<double>() + step["top"]["g0_pa"].get<double>());
+  scene += "\n[[measured]]\npath = \"drying\"\nreservoir_height_m = 0.4\ng0_pa = " + std::to_string(mid) + "\n";
+  { std::ofstream(dir / "scene.toml") << scene; }
+  const auto j = nlohmann::json::parse(run_cli("unsat predict '" + (dir / "scene.toml").string() + "' --json").out);
+  REQUIRE(j["measured"].size() == 2);
+  CHECK(j["measured"][0]["within_bounds"] == false);
+  CHECK(j["measured"][0]["error_to_nearest_bound_percent"].get<double>() > 100.0);
+  CHECK(j["measured"][1]["within_bounds"] == true);
 }
