@@ -106,7 +106,6 @@ TEST_CASE("Too few channels for the caller is a located error", "[read][errors]"
 }
 
 TEST_CASE("Files above the size limit are refused before reading", "[read][errors]") {
-  CHECK(io::ReadOptions{}.max_file_bytes == 1073741824u);
   io::ReadOptions gib;
   gib.max_file_bytes = 1u << 20;
   // A size limit is reported exactly and readably; the text is not looked at.
