@@ -5,6 +5,7 @@
 #include <complex>
 #include <stdexcept>
 
+#include "conjugate_product.hpp"
 #include "fft_plan_cache.hpp"
 #include "peak_search.hpp"
 #include "pick_support.hpp"
@@ -26,7 +27,7 @@ const FftwArray<double>& circular_correlation(const detail::RealFft& fft,
   thread_local FftwArray<double> correlation;
   product.resize(fft.bins());
   correlation.resize(fft.size());
-  for (std::size_t k = 0; k < fft.bins(); ++k) product[k] = output[k] * std::conj(input[k]);
+  for (std::size_t k = 0; k < fft.bins(); ++k) product[k] = detail::conj_times(input[k], output[k]);
   fft.inverse(product, correlation);
   return correlation;
 }

@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "conjugate_product.hpp"
 #include "peak_search.hpp"
 #include "pick_support.hpp"
 
@@ -73,7 +74,7 @@ void average_spectra(std::span<const ShotSpectra> shots, AveragedSpectra& spectr
     const auto x = shot.spectrum(ShotChannel::input);
     const auto y = shot.spectrum(ShotChannel::output);
     for (std::size_t k = 0; k < bins; ++k) {
-      spectra.cross[k] += std::conj(x[k]) * y[k];
+      spectra.cross[k] += detail::conj_times(x[k], y[k]);
       spectra.input[k] += std::norm(x[k]);
       spectra.output[k] += std::norm(y[k]);
     }

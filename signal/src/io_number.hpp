@@ -2,6 +2,7 @@
 // Number parsing for scope files: std::from_chars (no locale, no allocation) plus what the
 // instruments write around it: blanks, an explicit '+' (Keysight, Siglent), zero padding
 // (Tektronix, handled by from_chars itself) and a decimal comma (PicoScope in European locales).
+#include <bit>
 #include <charconv>
 #include <cmath>
 #include <cstddef>
@@ -61,7 +62,9 @@ inline const char* parse_short_decimal(const char* p, const char* const end,
   const auto m = static_cast<double>(mantissa);
   const double magnitude =
       exponent < 0 ? m / powers_of_ten[-exponent] : m * powers_of_ten[exponent];
-  value = negative ? -magnitude : magnitude;
+  // The sign bit is set by hand: `negative ? -magnitude : magnitude` compiles to a branch here.
+  value = std::bit_cast<double>(std::bit_cast<std::uint64_t>(magnitude) |
+                                std::uint64_t{negative} << 63);
   return p;
 }
 

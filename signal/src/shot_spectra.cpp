@@ -1,33 +1,68 @@
 #include "benderlab/signal/shot_spectra.hpp"
 
 #include <algorithm>
-#include <numeric>
 
 #include "fft_plan_cache.hpp"
 #include "pick_support.hpp"
 
 namespace benderlab::signal {
 
-struct ShotSpectra::Buffers {
-  detail::FftwArray<std::complex<double>> input, output;
-  double input_energy = 0.0, output_energy = 0.0;
+namespace {
+
+// One channel, baseline-corrected and zero-padded, as the real FFT reads it.
+struct PaddedChannel {
+  detail::FftwArray<double> values;
+  // values[zero_begin, zero_end) is known to hold zeros (the real FFT leaves its input alone),
+  // so padding the next channel or the next shot of the same size writes no zeros again.
+  std::size_t zero_begin = 0, zero_end = 0;
 };
 
-namespace {
+// Writes `channel - baseline`, zero-padded to n, to b and returns the corrected channel's energy
+// (summed in sample order).
+double load_padded(std::span<const double> channel, double baseline, PaddedChannel& b,
+                   std::size_t n) {
+  const double* const before = b.values.data();
+  b.values.resize(n);
+  if (b.values.data() != before) b.zero_begin = b.zero_end = 0; // fresh storage
+  double energy = 0.0;
+  for (std::size_t j = 0; j < channel.size(); ++j) {
+    const double v = channel[j] - baseline;
+    b.values[j] = v;
+    energy += v * v;
+  }
+  // Zeros are needed on [samples, n); only the part outside the known-zero run is written.
+  const std::size_t samples = channel.size();
+  const std::size_t known_begin = std::max(samples, b.zero_begin);
+  const std::size_t known_end = std::min(n, b.zero_end);
+  double* const data = b.values.data();
+  if (known_begin < known_end) {
+    std::fill(data + samples, data + known_begin, 0.0);
+    std::fill(data + known_end, data + n, 0.0);
+  } else {
+    std::fill(data + samples, data + n, 0.0);
+  }
+  b.zero_begin = samples;
+  b.zero_end = n;
+  return energy;
+}
 
 // Transforms `channel - baseline`, zero-padded to the transform length, into `spectrum`, and
 // returns the corrected channel's energy.
 double transform(std::span<const double> channel, double baseline, const detail::RealFft& fft,
-                 detail::FftwArray<std::complex<double>>& spectrum) {
-  thread_local detail::FftwArray<double> padded;
-  padded.resize(fft.size());
-  detail::load_padded(channel, baseline, padded, fft.size());
+                 PaddedChannel& padded, detail::FftwArray<std::complex<double>>& spectrum) {
+  const double energy = load_padded(channel, baseline, padded, fft.size());
   spectrum.resize(fft.bins());
-  fft.forward(padded, spectrum);
-  return std::inner_product(padded.data(), padded.data() + channel.size(), padded.data(), 0.0);
+  fft.forward(padded.values, spectrum);
+  return energy;
 }
 
 } // namespace
+
+struct ShotSpectra::Buffers {
+  PaddedChannel padded; // shared by the two channels, one after the other
+  detail::FftwArray<std::complex<double>> input, output;
+  double input_energy = 0.0, output_energy = 0.0;
+};
 
 ShotSpectra::ShotSpectra() : buffers_(std::make_unique<Buffers>()) {}
 
@@ -47,10 +82,11 @@ void ShotSpectra::compute(const ShotView& shot, const TravelTimeWindow& window) 
   const std::size_t samples = shot.input.size();
   const detail::IndexRange lags = detail::lag_range(samples, shot.dt_s, window);
   const detail::RealFft fft(detail::fft_good_size(samples + std::max<std::size_t>(lags.end, 1)));
-  buffers_->input_energy =
-      transform(shot.input, detail::pretrigger_baseline(shot.input, shot), fft, buffers_->input);
-  buffers_->output_energy =
-      transform(shot.output, detail::pretrigger_baseline(shot.output, shot), fft, buffers_->output);
+  Buffers& b = *buffers_;
+  const double input_baseline = detail::pretrigger_baseline(shot.input, shot);
+  const double output_baseline = detail::pretrigger_baseline(shot.output, shot);
+  b.input_energy = transform(shot.input, input_baseline, fft, b.padded, b.input);
+  b.output_energy = transform(shot.output, output_baseline, fft, b.padded, b.output);
   samples_ = samples;
   dt_s_ = shot.dt_s;
   fft_size_ = fft.size();
