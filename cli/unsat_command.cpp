@@ -113,19 +113,21 @@ int run_predict(const UnsatArgs& a) {
                        st.top.degree_of_saturation, st.bottom.g0_pa, st.top.g0_pa, g_saw, g_ohv);
     auto& lo = drying ? dry_lo : wet_lo;
     auto& hi = drying ? dry_hi : wet_hi;
-    lo.x.push_back(1e2 * st.reservoir_height_m), lo.y.push_back(st.bottom.g0_pa / 1e6);
-    hi.x.push_back(1e2 * st.reservoir_height_m), hi.y.push_back(st.top.g0_pa / 1e6);
+    const double top_kpa = st.top.suction_pa / 1e3; // x axis: suction at the specimen top
+    lo.x.push_back(top_kpa), lo.y.push_back(st.bottom.g0_pa / 1e6);
+    hi.x.push_back(top_kpa), hi.y.push_back(st.top.g0_pa / 1e6);
     auto& saw = drying ? saw_dry : saw_wet;
     auto& ohv = drying ? ohv_dry : ohv_wet;
-    saw.x.push_back(1e2 * st.reservoir_height_m), saw.y.push_back(g_saw / 1e6);
-    ohv.x.push_back(1e2 * st.reservoir_height_m), ohv.y.push_back(g_ohv / 1e6);
+    saw.x.push_back(top_kpa), saw.y.push_back(g_saw / 1e6);
+    ohv.x.push_back(top_kpa), ohv.y.push_back(g_ohv / 1e6);
   }
   // Measured G0 against the bounds of the step at the same path and reservoir height.
   XySeries measured{"measured", {}, {}, true};
   json measured_rows = json::array();
   std::size_t inside = 0;
   for (const auto& m : scene.measured) {
-    measured.x.push_back(1e2 * m.reservoir_height_m), measured.y.push_back(m.g0_pa / 1e6);
+    measured.x.push_back(models::suction_at_height_pa(scene.specimen, m.reservoir_height_m, scene.specimen.height_m) / 1e3);
+    measured.y.push_back(m.g0_pa / 1e6);
     json row = {{"path", m.path == models::HydraulicPath::drying ? "drying" : "wetting"},
                 {"reservoir_height_m", m.reservoir_height_m},
                 {"g0_pa", m.g0_pa}};
@@ -143,7 +145,7 @@ int run_predict(const UnsatArgs& a) {
     std::filesystem::create_directories(a.plots);
     std::vector<XySeries> series{dry_lo, dry_hi, wet_lo, wet_hi, saw_dry, saw_wet, ohv_dry, ohv_wet};
     if (!measured.x.empty()) series.push_back(measured);
-    write_xy_plot({scene.title, "reservoir height below the specimen top (cm)", "G0 (MPa)", series},
+    write_xy_plot({scene.title, "suction at the specimen top (kPa)", "G0 (MPa)", series},
                   std::filesystem::path(a.plots) / "g0_bounds.png");
   }
   const json doc = {{"scene", scene.title},
