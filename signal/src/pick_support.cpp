@@ -20,14 +20,6 @@ double index_floor(double fractional_index) { return std::floor(fractional_index
   throw std::invalid_argument(std::string(method) + ": " + what);
 }
 
-double median_in_place(std::vector<double>& values) {
-  const auto middle = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2);
-  std::nth_element(values.begin(), middle, values.end());
-  double median = *middle;
-  if (values.size() % 2 == 0) median = 0.5 * (median + *std::max_element(values.begin(), middle));
-  return median;
-}
-
 // Whether every sample is finite: v * 0 is 0 for a finite v and NaN otherwise, so a sum of those
 // is NaN exactly when some sample is not finite. Four partial sums, unlike a search that stops at
 // the first bad sample, run at the speed of memory; every picker checks both channels.
@@ -138,6 +130,14 @@ IndexRange lag_range(std::size_t samples, double dt_s, const TravelTimeWindow& w
   const double last_lag = std::min(last, index_floor(window.max_s / dt_s));
   if (!(first_lag <= last_lag)) return {};
   return {static_cast<std::size_t>(first_lag), static_cast<std::size_t>(last_lag) + 1};
+}
+
+double median_in_place(std::vector<double>& values) {
+  const auto middle = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2);
+  std::nth_element(values.begin(), middle, values.end());
+  double median = *middle;
+  if (values.size() % 2 == 0) median = 0.5 * (median + *std::max_element(values.begin(), middle));
+  return median;
 }
 
 } // namespace benderlab::signal::detail

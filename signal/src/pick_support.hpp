@@ -30,6 +30,9 @@ inline void validate_window(std::string_view method, const ShotView& shot,
 // Fewer pre-trigger samples than this give no usable noise estimate: baseline 0, sigma 0.
 inline constexpr std::size_t min_pretrigger_samples = 16;
 
+// Median of non-empty values, reordering them (mean of the middle two for an even count).
+double median_in_place(std::vector<double>& values);
+
 // Baseline (median) and noise (1.4826 x median absolute deviation: the standard deviation for
 // Gaussian noise, unmoved by the few pulse samples a trigger set on a rising edge lets in).
 struct NoiseFloor {

@@ -1,5 +1,7 @@
 #include "benderlab/signal/stiffness.hpp"
 
+#include "pick_support.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -29,11 +31,8 @@ double travel_length_over_wavelength(double travel_length_m, double vs_m_s, doub
 
 double median(std::span<const double> values) {
   if (values.empty()) throw std::invalid_argument("median of no values");
-  std::vector<double> v(values.begin(), values.end());
-  const auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
-  std::nth_element(v.begin(), mid, v.end());
-  if (v.size() % 2 == 1) return *mid;
-  return 0.5 * (*mid + *std::max_element(v.begin(), mid));
+  std::vector<double> copy(values.begin(), values.end());
+  return detail::median_in_place(copy);
 }
 
 RepeatSpread repeat_spread(std::span<const double> values) {
