@@ -5,6 +5,12 @@ include(Catch)
 add_library(benderlab_catch_main OBJECT catch_main.cpp)
 target_link_libraries(benderlab_catch_main PUBLIC Catch2::Catch2)
 
+# Sanitizer builds: leaks that third-party libraries keep until exit are not ours.
+set(sanitizer_environment "")
+if(BENDERLAB_SANITIZE)
+  set(sanitizer_environment "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/sanitizer/lsan.supp")
+endif()
+
 # One test program per module, from tests/<module>/*.cpp, each TEST_CASE a ctest test.
 function(benderlab_add_test_program module)
   file(GLOB sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${module}/*.cpp")
@@ -14,7 +20,7 @@ function(benderlab_add_test_program module)
   target_compile_definitions(test_${module} PRIVATE
     BENDERLAB_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
     BENDERLAB_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
-  catch_discover_tests(test_${module} TEST_PREFIX "${module}: ")
+  catch_discover_tests(test_${module} TEST_PREFIX "${module}: " PROPERTIES ENVIRONMENT "${sanitizer_environment}")
 endfunction()
 
 benderlab_add_test_program(signal benderlab::signal)
