@@ -1,0 +1,73 @@
+#pragma once
+// Verlet list of sphere pairs from a cell list. Pairs are kept when their surfaces are closer than
+// the interaction range plus a skin, so the list stays valid until some sphere has moved half a
+// skin; building costs O(N). Pairs of one rod are left out (they meet only through bonds).
+// Each pair carries its contact history (tangential and rolling springs), which survives rebuilds.
+#include "benderlab/dem/box.hpp"
+#include "benderlab/dem/particles.hpp"
+
+#include <cstdint>
+#include <vector>
+
+namespace benderlab::dem {
+
+template <int D> struct NeighbourList {
+  // Half list in CSR form: the partners j > i of sphere i are partner[first[i] .. first[i+1]),
+  // in increasing order, so the force sums do not depend on when the list was built.
+  std::vector<std::uint32_t> first;
+  std::vector<std::uint32_t> partner;
+  // Contact history per pair, sized only when the contact law uses it.
+  std::vector<Vec<D>> tangential_spring_m;
+  std::vector<Vec<D>> rolling_spring_m;
+
+  std::size_t pair_count() const { return partner.size(); }
+};
+
+struct NeighbourSearchSettings {
+  double interaction_range_m = 0.0; // largest surface gap at which spheres interact
+  double skin_m = 0.0;
+  bool keep_tangential_history = false;
+  bool keep_rolling_history = false;
+};
+
+// Rebuilds `list` for the current positions (inside the box on periodic axes), carrying the
+// history of pairs that stay in the list. Throws std::invalid_argument when a periodic
+// axis is shorter than two cut-offs (minimum image would be ambiguous).
+template <int D>
+void build_neighbour_list(const Box<D>& box, const Particles<D>& particles,
+                          const NeighbourSearchSettings& settings, NeighbourList<D>& list);
+
+// All pairs closer than the cut-off, by testing every pair: the reference for the tests.
+template <int D>
+std::vector<std::pair<std::uint32_t, std::uint32_t>>
+brute_force_pairs(const Box<D>& box, const Particles<D>& particles, double interaction_range_m);
+
+// Separation x_i - x_j under the minimum-image convention on periodic axes, for spheres inside the
+// box (|separation| < L): one comparison per axis, the same arithmetic wherever it is used.
+template <int D> inline Vec<D> minimum_image(const Box<D>& box, Vec<D> separation) {
+  for (int a = 0; a < D; ++a) {
+    if (!box.periodic[static_cast<std::size_t>(a)]) continue;
+    const double length = box.upper_m[a] - box.lower_m[a];
+    if (separation[a] > 0.5 * length) {
+      separation[a] -= length;
+    } else if (separation[a] < -0.5 * length) {
+      separation[a] += length;
+    }
+  }
+  return separation;
+}
+
+// Moves a position into the box on periodic axes.
+template <int D> inline void wrap_into_box(const Box<D>& box, Vec<D>& x) {
+  for (int a = 0; a < D; ++a) {
+    if (!box.periodic[static_cast<std::size_t>(a)]) continue;
+    const double length = box.upper_m[a] - box.lower_m[a];
+    if (x[a] >= box.upper_m[a]) {
+      x[a] -= length;
+    } else if (x[a] < box.lower_m[a]) {
+      x[a] += length;
+    }
+  }
+}
+
+} // namespace benderlab::dem

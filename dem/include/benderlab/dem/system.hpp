@@ -1,0 +1,114 @@
+#pragma once
+// A DEM run: spheres, bonds and walls in a box, advanced by velocity Verlet.
+//   v(t + dt/2) = v(t) + dt/2 F(t)/m;  x(t + dt) = x(t) + dt v(t + dt/2)
+//   F(t + dt) from x(t + dt) and v(t + dt/2);  v(t + dt) = v(t + dt/2) + dt/2 F(t + dt)/m
+// (and the same for rotations). Forces are summed in a fixed order, so a run is deterministic for
+// a given thread count.
+#include "benderlab/dem/bond.hpp"
+#include "benderlab/dem/box.hpp"
+#include "benderlab/dem/contact_features.hpp"
+#include "benderlab/dem/contact_history.hpp"
+#include "benderlab/dem/energies.hpp"
+#include "benderlab/dem/interaction_parameters.hpp"
+#include "benderlab/dem/neighbour_list.hpp"
+#include "benderlab/dem/particles.hpp"
+#include "benderlab/dem/time_step.hpp"
+#include "benderlab/dem/wall.hpp"
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace benderlab::dem {
+
+struct SystemSettings {
+  double time_step_s = 0.0;          // 0: time_step_fraction x the shortest collision time
+  double time_step_fraction = 0.02;
+  double skin_m = 0.0;               // 0: 0.2 x the largest radius
+  int threads = 1;                   // OpenMP threads for the force loop
+};
+
+// Contact history of a sphere near a wall.
+template <int D> struct WallContacts {
+  std::vector<std::uint32_t> sphere; // candidates, increasing
+  std::vector<Vec<D>> tangential_spring_m;
+  std::vector<Vec<D>> rolling_spring_m;
+};
+
+// Everything a run needs to continue: what a snapshot stores.
+template <int D> struct SceneState {
+  Box<D> box;
+  InteractionParameters parameters;
+  Particles<D> particles;
+  std::vector<Bond> bonds;
+  std::vector<Vec<D>> bond_tangential_spring_m; // one per bond, or empty (unloaded)
+  std::vector<Vec<D>> bond_rolling_spring_m;
+  std::vector<Wall<D>> walls;
+  std::vector<PairHistory<D>> pair_history;
+  std::vector<WallHistory<D>> wall_history;
+  double time_s = 0.0;
+  std::uint64_t step = 0;
+  // True when particles.force/torque already hold F(t) from the run that wrote this state (a
+  // snapshot); a new scene computes them, which loads the springs by one step.
+  bool forces_current = false;
+};
+
+template <int D> class System {
+public:
+  // Validates the scene (throws std::invalid_argument naming the offending item) and chooses the
+  // time step (throws when the requested one is unstable).
+  System(SceneState<D> state, SystemSettings settings);
+
+  void step();
+  void run(std::uint64_t steps);
+
+  // The full state including contact history, as a snapshot stores it.
+  SceneState<D> state() const;
+  const Particles<D>& particles() const { return state_.particles; }
+  const std::vector<Wall<D>>& walls() const { return state_.walls; }
+  Wall<D>& wall(std::size_t index) { return state_.walls.at(index); }
+  double time_s() const { return state_.time_s; }
+  std::uint64_t step_count() const { return state_.step; }
+  double time_step_s() const { return time_step_.time_step_s; }
+  const TimeStepChoice& time_step() const { return time_step_; }
+  const ContactFeatures& sphere_features() const { return sphere_features_; }
+  const ContactFeatures& wall_features() const { return wall_features_; }
+  const NeighbourList<D>& neighbours() const { return neighbours_; }
+  const std::vector<WallContacts<D>>& wall_contacts() const { return wall_contacts_; }
+  std::uint64_t neighbour_rebuilds() const { return rebuilds_; }
+
+  Energies energies() const;
+  // Sphere-sphere and sphere-wall contacts with overlap > 0, bonds not counted.
+  std::size_t mechanical_contact_count() const;
+
+  // Moves sphere velocities (e.g. to start a collision); the next step uses them.
+  Particles<D>& mutable_particles() { return state_.particles; }
+
+private:
+  void validate_scene() const;
+  void rebuild_neighbours();
+  void restore_history();
+  void compute_forces();
+  void drift();
+  [[noreturn]] void report_instability(std::uint32_t sphere, const std::string& what) const;
+
+  SceneState<D> state_;
+  SystemSettings settings_;
+  ContactFeatures sphere_features_;
+  ContactFeatures wall_features_;
+  TimeStepChoice time_step_;
+  NeighbourSearchSettings search_;
+  NeighbourList<D> neighbours_;
+  std::vector<WallContacts<D>> wall_contacts_;
+  std::vector<Vec<D>> reference_position_; // at the last rebuild
+  std::vector<double> reference_wall_offset_;
+  double largest_drift_sq_ = 0.0;          // since the last rebuild, m^2
+  std::vector<std::vector<Vec<D>>> thread_force_;   // per extra thread
+  std::vector<std::vector<Spin<D>>> thread_torque_;
+  std::uint64_t rebuilds_ = 0;
+};
+
+extern template class System<2>;
+extern template class System<3>;
+
+} // namespace benderlab::dem

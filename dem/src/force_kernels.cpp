@@ -1,0 +1,180 @@
+#include "force_kernels.hpp"
+
+#include "contact_point.hpp"
+
+#include <cmath>
+
+namespace benderlab::dem {
+namespace {
+
+template <int D, bool Periodic, bool Tangential, bool Rolling, bool Charges>
+void pair_kernel(const PairLoop<D>& loop, ForceSink<D> sink) {
+  const Particles<D>& p = *loop.particles;
+  NeighbourList<D>& list = *loop.list;
+  const ContactParameters& contact = loop.parameters->sphere_contact;
+  const double coulomb_k = loop.parameters->coulomb.stiffness_n_m;
+  const double range = Charges ? loop.parameters->coulomb.range_m : 0.0;
+  Vec<D>* tangential = Tangential ? list.tangential_spring_m.data() : nullptr;
+  Vec<D>* rolling = Rolling ? list.rolling_spring_m.data() : nullptr;
+
+  for (std::uint32_t i = loop.first_sphere; i < loop.end_sphere; ++i) {
+    const Vec<D> xi = p.position[i];
+    const double ri = p.radius[i];
+    Vec<D> force_i = Vec<D>::Zero();
+    Spin<D> torque_i = zero_spin<D>();
+    for (std::uint32_t k = list.first[i]; k < list.first[i + 1]; ++k) {
+      const std::uint32_t j = list.partner[k];
+      Vec<D> d = xi - p.position[j];
+      if constexpr (Periodic) d = minimum_image(*loop.box, d);
+      const double touch = ri + p.radius[j];
+      const double reach = touch + range;
+      const double distance_sq = d.squaredNorm();
+      if (distance_sq >= reach * reach) {
+        if constexpr (Tangential) tangential[k].setZero();
+        if constexpr (Rolling) rolling[k].setZero();
+        continue;
+      }
+      const double distance = std::sqrt(distance_sq);
+      double extra = 0.0;
+      if constexpr (Charges) {
+        const double product = static_cast<double>(p.charge[i] * p.charge[j]);
+        extra = coulomb_force(touch - distance, product, coulomb_k, range);
+      }
+      if (distance >= touch) {
+        if constexpr (Tangential) tangential[k].setZero();
+        if constexpr (Rolling) rolling[k].setZero();
+        const Vec<D> f = (extra / distance) * d;
+        force_i += f;
+        sink.force[j] -= f;
+        continue;
+      }
+      const ContactPoint<D> c = sphere_contact_point<D>(d, distance, ri, p.radius[j], p.velocity[i],
+                                                        p.velocity[j], p.angular_velocity[i],
+                                                        p.angular_velocity[j]);
+      const ContactResponse<D> r = contact_response<D, Tangential, Rolling>(
+          c, contact, extra, loop.dt_s, Tangential ? &tangential[k] : nullptr,
+          Rolling ? &rolling[k] : nullptr);
+      force_i += r.force_on_i;
+      sink.force[j] -= r.force_on_i;
+      if constexpr (Tangential || Rolling) {
+        torque_i += r.torque_on_i;
+        sink.torque[j] += r.torque_on_j;
+      }
+    }
+    sink.force[i] += force_i;
+    if constexpr (Tangential || Rolling) sink.torque[i] += torque_i;
+  }
+}
+
+template <int D, bool Periodic, bool Tangential, bool Rolling>
+PairKernel<D> with_charges(bool charges) {
+  return charges ? &pair_kernel<D, Periodic, Tangential, Rolling, true>
+                 : &pair_kernel<D, Periodic, Tangential, Rolling, false>;
+}
+
+template <int D, bool Periodic, bool Tangential>
+PairKernel<D> with_rolling(const ContactFeatures& f) {
+  return f.rolling ? with_charges<D, Periodic, Tangential, true>(f.charges)
+                   : with_charges<D, Periodic, Tangential, false>(f.charges);
+}
+
+template <int D, bool Periodic> PairKernel<D> with_tangential(const ContactFeatures& f) {
+  return f.tangential ? with_rolling<D, Periodic, true>(f) : with_rolling<D, Periodic, false>(f);
+}
+
+template <int D, bool Tangential, bool Rolling>
+ContactResponse<D> respond(const ContactPoint<D>& c, const ContactParameters& p, double extra, double dt,
+                           std::vector<Vec<D>>& tangential, std::vector<Vec<D>>& rolling, std::size_t k) {
+  return contact_response<D, Tangential, Rolling>(c, p, extra, dt, Tangential ? &tangential[k] : nullptr,
+                                                  Rolling ? &rolling[k] : nullptr);
+}
+
+// Bonds and walls are a small share of the work: one runtime choice of the law per contact.
+template <int D>
+ContactResponse<D> respond(const ContactFeatures& f, const ContactPoint<D>& c, const ContactParameters& p,
+                           double extra, double dt, std::vector<Vec<D>>& tangential,
+                           std::vector<Vec<D>>& rolling, std::size_t k) {
+  if (f.tangential) {
+    return f.rolling ? respond<D, true, true>(c, p, extra, dt, tangential, rolling, k)
+                     : respond<D, true, false>(c, p, extra, dt, tangential, rolling, k);
+  }
+  return f.rolling ? respond<D, false, true>(c, p, extra, dt, tangential, rolling, k)
+                   : respond<D, false, false>(c, p, extra, dt, tangential, rolling, k);
+}
+
+} // namespace
+
+template <int D> PairKernel<D> select_pair_kernel(bool periodic, const ContactFeatures& features) {
+  return periodic ? with_tangential<D, true>(features) : with_tangential<D, false>(features);
+}
+
+template <int D>
+std::optional<std::size_t> add_bond_forces(const Box<D>& box, const Particles<D>& p,
+                                           const InteractionParameters& parameters,
+                                           const ContactFeatures& features, const std::vector<Bond>& bonds,
+                                           std::vector<Vec<D>>& tangential, std::vector<Vec<D>>& rolling,
+                                           double dt_s, ForceSink<D> sink) {
+  const ContactParameters& contact = parameters.sphere_contact;
+  const double pull = -contact.normal_stiffness_n_m * parameters.bond_rest_overlap_m;
+  for (std::size_t b = 0; b < bonds.size(); ++b) {
+    const std::uint32_t i = bonds[b].first;
+    const std::uint32_t j = bonds[b].second;
+    const Vec<D> d = minimum_image(box, Vec<D>(p.position[i] - p.position[j]));
+    const double distance = d.norm();
+    if (!(distance < p.radius[i] + p.radius[j])) return b;
+    const ContactPoint<D> c = sphere_contact_point<D>(d, distance, p.radius[i], p.radius[j], p.velocity[i],
+                                                      p.velocity[j], p.angular_velocity[i],
+                                                      p.angular_velocity[j]);
+    const ContactResponse<D> r = respond(features, c, contact, pull, dt_s, tangential, rolling, b);
+    sink.force[i] += r.force_on_i;
+    sink.force[j] -= r.force_on_i;
+    sink.torque[i] += r.torque_on_i;
+    sink.torque[j] += r.torque_on_j;
+  }
+  return std::nullopt;
+}
+
+template <int D>
+void add_wall_forces(const Particles<D>& p, const ContactParameters& contact,
+                     const ContactFeatures& features, double time_s, std::vector<Wall<D>>& walls,
+                     std::vector<WallContacts<D>>& contacts, double dt_s, ForceSink<D> sink) {
+  for (std::size_t w = 0; w < walls.size(); ++w) {
+    Wall<D>& wall = walls[w];
+    WallContacts<D>& near = contacts[w];
+    const double wall_speed = wall.velocity_at(time_s);
+    wall.force_n.setZero();
+    for (std::size_t k = 0; k < near.sphere.size(); ++k) {
+      const std::uint32_t i = near.sphere[k];
+      const double gap = wall.normal.dot(p.position[i]) - wall.offset_m;
+      if (gap >= p.radius[i]) {
+        if (features.tangential) near.tangential_spring_m[k].setZero();
+        if (features.rolling) near.rolling_spring_m[k].setZero();
+        continue;
+      }
+      const ContactPoint<D> c =
+          wall_contact_point<D>(wall.normal, gap, p.radius[i], p.velocity[i], p.angular_velocity[i], wall_speed);
+      const ContactResponse<D> r =
+          respond(features, c, contact, 0.0, dt_s, near.tangential_spring_m, near.rolling_spring_m, k);
+      sink.force[i] += r.force_on_i;
+      sink.torque[i] += r.torque_on_i;
+      wall.force_n -= r.force_on_i;
+    }
+  }
+}
+
+template PairKernel<2> select_pair_kernel<2>(bool, const ContactFeatures&);
+template PairKernel<3> select_pair_kernel<3>(bool, const ContactFeatures&);
+template std::optional<std::size_t> add_bond_forces(const Box<2>&, const Particles<2>&,
+                                                    const InteractionParameters&, const ContactFeatures&,
+                                                    const std::vector<Bond>&, std::vector<Vec<2>>&,
+                                                    std::vector<Vec<2>>&, double, ForceSink<2>);
+template std::optional<std::size_t> add_bond_forces(const Box<3>&, const Particles<3>&,
+                                                    const InteractionParameters&, const ContactFeatures&,
+                                                    const std::vector<Bond>&, std::vector<Vec<3>>&,
+                                                    std::vector<Vec<3>>&, double, ForceSink<3>);
+template void add_wall_forces(const Particles<2>&, const ContactParameters&, const ContactFeatures&, double,
+                              std::vector<Wall<2>>&, std::vector<WallContacts<2>>&, double, ForceSink<2>);
+template void add_wall_forces(const Particles<3>&, const ContactParameters&, const ContactFeatures&, double,
+                              std::vector<Wall<3>>&, std::vector<WallContacts<3>>&, double, ForceSink<3>);
+
+} // namespace benderlab::dem

@@ -1,0 +1,52 @@
+#pragma once
+// Force loops over sphere pairs, bonds and wall contacts. Each loop is compiled for every
+// combination of the contact-law parts and the run picks one when it starts.
+#include "benderlab/dem/bond.hpp"
+#include "benderlab/dem/box.hpp"
+#include "benderlab/dem/contact_features.hpp"
+#include "benderlab/dem/interaction_parameters.hpp"
+#include "benderlab/dem/neighbour_list.hpp"
+#include "benderlab/dem/particles.hpp"
+#include "benderlab/dem/system.hpp"
+#include "benderlab/dem/wall.hpp"
+
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+namespace benderlab::dem {
+
+template <int D> struct ForceSink {
+  Vec<D>* force;
+  Spin<D>* torque;
+};
+
+template <int D> struct PairLoop {
+  const Box<D>* box;
+  const Particles<D>* particles;
+  const InteractionParameters* parameters;
+  NeighbourList<D>* list;
+  double dt_s;
+  std::uint32_t first_sphere; // this call handles the pairs of spheres [first, end)
+  std::uint32_t end_sphere;
+};
+
+template <int D> using PairKernel = void (*)(const PairLoop<D>&, ForceSink<D>);
+
+template <int D> PairKernel<D> select_pair_kernel(bool periodic, const ContactFeatures& features);
+
+// Bonds: the contact law plus the constant pull. Returns the index of a bond whose spheres no
+// longer overlap (the bond has failed), or nothing.
+template <int D>
+std::optional<std::size_t> add_bond_forces(const Box<D>& box, const Particles<D>& particles,
+                                           const InteractionParameters& parameters,
+                                           const ContactFeatures& features, const std::vector<Bond>& bonds,
+                                           std::vector<Vec<D>>& tangential, std::vector<Vec<D>>& rolling,
+                                           double dt_s, ForceSink<D> sink);
+
+template <int D>
+void add_wall_forces(const Particles<D>& particles, const ContactParameters& contact,
+                     const ContactFeatures& features, double time_s, std::vector<Wall<D>>& walls,
+                     std::vector<WallContacts<D>>& contacts, double dt_s, ForceSink<D> sink);
+
+} // namespace benderlab::dem

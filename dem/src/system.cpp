@@ -1,0 +1,341 @@
+#include "benderlab/dem/system.hpp"
+
+#include "benderlab/dem/run_errors.hpp"
+#include "force_kernels.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+namespace benderlab::dem {
+namespace {
+
+template <int D> double largest_radius(const Particles<D>& p) {
+  return *std::max_element(p.radius.begin(), p.radius.end());
+}
+
+template <int D> void require_sizes(const Particles<D>& p) {
+  const std::size_t n = p.size();
+  const bool consistent = p.velocity.size() == n && p.force.size() == n && p.angular_velocity.size() == n &&
+                          p.torque.size() == n && p.radius.size() == n && p.mass.size() == n &&
+                          p.inverse_mass.size() == n && p.inverse_inertia.size() == n && p.rod.size() == n &&
+                          p.charge.size() == n;
+  if (!consistent) throw std::invalid_argument("scene: particle arrays differ in length");
+  if (n == 0) throw std::invalid_argument("scene: no spheres");
+}
+
+// Contact history for the candidate spheres of one wall, carried from the previous candidates.
+template <int D> void carry_wall_history(const WallContacts<D>& old, WallContacts<D>& fresh) {
+  std::size_t a = 0;
+  for (std::size_t b = 0; b < fresh.sphere.size(); ++b) {
+    while (a < old.sphere.size() && old.sphere[a] < fresh.sphere[b]) ++a;
+    if (a == old.sphere.size()) break;
+    if (old.sphere[a] != fresh.sphere[b]) continue;
+    if (!fresh.tangential_spring_m.empty()) fresh.tangential_spring_m[b] = old.tangential_spring_m[a];
+    if (!fresh.rolling_spring_m.empty()) fresh.rolling_spring_m[b] = old.rolling_spring_m[a];
+  }
+}
+
+int this_thread() {
+#ifdef _OPENMP
+  return omp_get_thread_num();
+#else
+  return 0;
+#endif
+}
+
+} // namespace
+
+template <int D>
+System<D>::System(SceneState<D> state, SystemSettings settings)
+    : state_(std::move(state)), settings_(settings) {
+  validate_scene();
+  const auto& p = state_.parameters;
+  const bool charged = std::any_of(state_.particles.charge.begin(), state_.particles.charge.end(),
+                                   [](std::int8_t q) { return q != 0; });
+  sphere_features_ = features_for_spheres(p.sphere_contact, p.coulomb, charged);
+  wall_features_ = features_for_walls(p.wall_contact);
+  time_step_ = choose_time_step(state_.particles,
+                                {&p, sphere_features_, wall_features_, !state_.walls.empty(), !state_.bonds.empty()},
+                                settings_.time_step_s, settings_.time_step_fraction);
+  search_.interaction_range_m = sphere_features_.charges ? p.coulomb.range_m : 0.0;
+  search_.skin_m = settings_.skin_m > 0.0 ? settings_.skin_m : 0.2 * largest_radius(state_.particles);
+  search_.keep_tangential_history = sphere_features_.tangential;
+  search_.keep_rolling_history = sphere_features_.rolling;
+  const std::size_t bonds = state_.bonds.size();
+  if (state_.bond_tangential_spring_m.empty()) state_.bond_tangential_spring_m.assign(bonds, Vec<D>::Zero());
+  if (state_.bond_rolling_spring_m.empty()) state_.bond_rolling_spring_m.assign(bonds, Vec<D>::Zero());
+  for (auto& x : state_.particles.position) wrap_into_box(state_.box, x);
+
+  const auto extra_threads = static_cast<std::size_t>(settings_.threads - 1);
+  thread_force_.assign(extra_threads, std::vector<Vec<D>>(state_.particles.size()));
+  thread_torque_.assign(extra_threads, std::vector<Spin<D>>(state_.particles.size()));
+
+  rebuild_neighbours();
+  restore_history();
+  if (!state_.forces_current) compute_forces();
+  state_.forces_current = true;
+}
+
+template <int D> void System<D>::validate_scene() const {
+  const SceneState<D>& s = state_;
+  require_sizes(s.particles);
+  validate(s.parameters);
+  const std::size_t n = s.particles.size();
+  for (int a = 0; a < D; ++a) {
+    const auto axis = static_cast<std::size_t>(a);
+    if (s.box.periodic[axis] && !(s.box.upper_m[a] > s.box.lower_m[a])) {
+      throw std::invalid_argument("scene: periodic axis " + std::to_string(a) + " needs upper > lower");
+    }
+  }
+  for (std::size_t b = 0; b < s.bonds.size(); ++b) {
+    const Bond& bond = s.bonds[b];
+    const bool in_range = bond.first < n && bond.second < n && bond.first != bond.second;
+    if (!in_range || s.particles.rod[bond.first] == no_rod ||
+        s.particles.rod[bond.first] != s.particles.rod[bond.second]) {
+      throw std::invalid_argument("scene: bond " + std::to_string(b) + " (" + std::to_string(bond.first) + ", " +
+                                  std::to_string(bond.second) + ") must join two different spheres of one rod");
+    }
+  }
+  const auto history_size_ok = [&](std::size_t size) { return size == 0 || size == s.bonds.size(); };
+  if (!history_size_ok(s.bond_tangential_spring_m.size()) || !history_size_ok(s.bond_rolling_spring_m.size())) {
+    throw std::invalid_argument("scene: bond history must have one entry per bond");
+  }
+  for (const auto& wall : s.walls) {
+    validate(wall);
+    for (int a = 0; a < D; ++a) {
+      if (s.box.periodic[static_cast<std::size_t>(a)] && wall.normal[a] != 0.0) {
+        throw std::invalid_argument("wall '" + wall.name + "' faces periodic axis " + std::to_string(a));
+      }
+    }
+  }
+  if (settings_.threads < 1) throw std::invalid_argument("threads must be at least 1");
+#ifndef _OPENMP
+  if (settings_.threads > 1) throw std::invalid_argument("this build has no OpenMP: use one thread");
+#endif
+  if (!(settings_.skin_m >= 0.0) || !std::isfinite(settings_.skin_m)) {
+    throw std::invalid_argument("neighbour skin must be finite and >= 0 m");
+  }
+}
+
+template <int D> void System<D>::rebuild_neighbours() {
+  build_neighbour_list(state_.box, state_.particles, search_, neighbours_);
+  const Particles<D>& p = state_.particles;
+  std::vector<WallContacts<D>> fresh(state_.walls.size());
+  for (std::size_t w = 0; w < state_.walls.size(); ++w) {
+    const Wall<D>& wall = state_.walls[w];
+    for (std::uint32_t i = 0; i < p.size(); ++i) {
+      if (wall.normal.dot(p.position[i]) - wall.offset_m < p.radius[i] + search_.skin_m) {
+        fresh[w].sphere.push_back(i);
+      }
+    }
+    fresh[w].tangential_spring_m.assign(wall_features_.tangential ? fresh[w].sphere.size() : 0, Vec<D>::Zero());
+    fresh[w].rolling_spring_m.assign(wall_features_.rolling ? fresh[w].sphere.size() : 0, Vec<D>::Zero());
+    if (w < wall_contacts_.size()) carry_wall_history(wall_contacts_[w], fresh[w]);
+  }
+  wall_contacts_ = std::move(fresh);
+  reference_position_ = p.position;
+  reference_wall_offset_.clear();
+  for (const auto& wall : state_.walls) reference_wall_offset_.push_back(wall.offset_m);
+  largest_drift_sq_ = 0.0;
+  ++rebuilds_;
+}
+
+template <int D> void System<D>::restore_history() {
+  for (const auto& h : state_.pair_history) {
+    const auto begin = neighbours_.partner.begin() + neighbours_.first.at(h.first);
+    const auto end = neighbours_.partner.begin() + neighbours_.first.at(h.first + 1);
+    const auto it = std::lower_bound(begin, end, h.second);
+    if (it == end || *it != h.second) {
+      throw std::invalid_argument("contact history for spheres " + std::to_string(h.first) + " and " +
+                                  std::to_string(h.second) + ", which are not neighbours");
+    }
+    const auto k = static_cast<std::size_t>(it - neighbours_.partner.begin());
+    if (sphere_features_.tangential) neighbours_.tangential_spring_m[k] = h.tangential_spring_m;
+    if (sphere_features_.rolling) neighbours_.rolling_spring_m[k] = h.rolling_spring_m;
+  }
+  for (const auto& h : state_.wall_history) {
+    WallContacts<D>& near = wall_contacts_.at(h.wall);
+    const auto it = std::lower_bound(near.sphere.begin(), near.sphere.end(), h.sphere);
+    if (it == near.sphere.end() || *it != h.sphere) {
+      throw std::invalid_argument("contact history for sphere " + std::to_string(h.sphere) + " on wall " +
+                                  std::to_string(h.wall) + ", which is not near it");
+    }
+    const auto k = static_cast<std::size_t>(it - near.sphere.begin());
+    if (wall_features_.tangential) near.tangential_spring_m[k] = h.tangential_spring_m;
+    if (wall_features_.rolling) near.rolling_spring_m[k] = h.rolling_spring_m;
+  }
+  state_.pair_history.clear();
+  state_.wall_history.clear();
+}
+
+template <int D> void System<D>::compute_forces() {
+  Particles<D>& p = state_.particles;
+  const double dt = time_step_.time_step_s;
+  std::fill(p.force.begin(), p.force.end(), Vec<D>::Zero());
+  std::fill(p.torque.begin(), p.torque.end(), zero_spin<D>());
+  const PairKernel<D> kernel = select_pair_kernel<D>(state_.box.any_periodic(), sphere_features_);
+  const auto n = static_cast<std::uint32_t>(p.size());
+  const int threads = settings_.threads;
+  if (threads == 1) {
+    kernel({&state_.box, &p, &state_.parameters, &neighbours_, dt, 0, n}, {p.force.data(), p.torque.data()});
+  } else {
+#pragma omp parallel num_threads(threads)
+    {
+      const auto t = static_cast<std::uint32_t>(this_thread());
+      const auto count = static_cast<std::uint32_t>(threads);
+      const auto first = static_cast<std::uint32_t>(std::uint64_t{n} * t / count);
+      const auto end = static_cast<std::uint32_t>(std::uint64_t{n} * (t + 1) / count);
+      ForceSink<D> sink{p.force.data(), p.torque.data()};
+      if (t > 0) {
+        auto& force = thread_force_[t - 1];
+        auto& torque = thread_torque_[t - 1];
+        std::fill(force.begin(), force.end(), Vec<D>::Zero());
+        std::fill(torque.begin(), torque.end(), zero_spin<D>());
+        sink = {force.data(), torque.data()};
+      }
+      kernel({&state_.box, &p, &state_.parameters, &neighbours_, dt, first, end}, sink);
+#pragma omp barrier
+      // Fixed-order reduction: thread 0's sums first, then thread 1's, ...
+#pragma omp for schedule(static)
+      for (std::uint32_t i = 0; i < n; ++i) {
+        for (std::size_t extra = 0; extra < thread_force_.size(); ++extra) {
+          p.force[i] += thread_force_[extra][i];
+          p.torque[i] += thread_torque_[extra][i];
+        }
+      }
+    }
+  }
+  const ForceSink<D> sink{p.force.data(), p.torque.data()};
+  if (!state_.bonds.empty()) {
+    const auto failed = add_bond_forces(state_.box, p, state_.parameters, sphere_features_, state_.bonds,
+                                        state_.bond_tangential_spring_m, state_.bond_rolling_spring_m, dt, sink);
+    if (failed) {
+      const Bond& b = state_.bonds[*failed];
+      std::ostringstream msg;
+      msg << "bond " << *failed << " between spheres " << b.first << " and " << b.second << " of rod "
+          << p.rod[b.first] << " separated: the pull kn * delta_bond = "
+          << state_.parameters.sphere_contact.normal_stiffness_n_m * state_.parameters.bond_rest_overlap_m
+          << " N was exceeded (rods do not break in this model; the loading is too violent for the bonds)";
+      report_instability(b.first, msg.str());
+    }
+  }
+  if (!state_.walls.empty()) {
+    add_wall_forces(p, state_.parameters.wall_contact, wall_features_, state_.time_s - 0.5 * dt, state_.walls,
+                    wall_contacts_, dt, sink);
+  }
+  const double background = state_.parameters.background_damping_kg_s;
+  if (background > 0.0) {
+    for (std::size_t i = 0; i < p.size(); ++i) p.force[i] -= background * p.velocity[i];
+  }
+}
+
+template <int D> void System<D>::drift() {
+  Particles<D>& p = state_.particles;
+  const double dt = time_step_.time_step_s;
+  const double step_limit_sq = 0.25 * search_.skin_m * search_.skin_m;
+  double largest = largest_drift_sq_;
+  for (std::uint32_t i = 0; i < p.size(); ++i) {
+    const Vec<D> move = dt * p.velocity[i];
+    const double move_sq = move.squaredNorm();
+    if (!(move_sq <= step_limit_sq)) {
+      std::ostringstream msg;
+      if (std::isfinite(move_sq)) {
+        msg << "moved " << std::sqrt(move_sq) << " m in one step (speed " << std::sqrt(move_sq) / dt
+            << " m/s), more than half the neighbour skin";
+      } else {
+        msg << "has a non-finite velocity or force";
+      }
+      report_instability(i, msg.str());
+    }
+    p.position[i] += move;
+    wrap_into_box(state_.box, p.position[i]);
+    const Vec<D> drift = minimum_image(state_.box, Vec<D>(p.position[i] - reference_position_[i]));
+    largest = std::max(largest, drift.squaredNorm());
+  }
+  largest_drift_sq_ = largest;
+}
+
+template <int D> void System<D>::step() {
+  Particles<D>& p = state_.particles;
+  const double dt = time_step_.time_step_s;
+  const double half = 0.5 * dt;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    p.velocity[i] += half * p.inverse_mass[i] * p.force[i];
+    p.angular_velocity[i] += half * p.inverse_inertia[i] * p.torque[i];
+  }
+  drift();
+  double wall_shift = 0.0;
+  for (std::size_t w = 0; w < state_.walls.size(); ++w) {
+    state_.walls[w].advance(state_.time_s, dt);
+    wall_shift = std::max(wall_shift, std::abs(state_.walls[w].offset_m - reference_wall_offset_[w]));
+  }
+  state_.time_s += dt;
+  ++state_.step;
+  if (std::sqrt(largest_drift_sq_) + wall_shift >= 0.5 * search_.skin_m) rebuild_neighbours();
+  compute_forces();
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    p.velocity[i] += half * p.inverse_mass[i] * p.force[i];
+    p.angular_velocity[i] += half * p.inverse_inertia[i] * p.torque[i];
+  }
+}
+
+template <int D> void System<D>::run(std::uint64_t steps) {
+  for (std::uint64_t s = 0; s < steps; ++s) step();
+}
+
+template <int D> void System<D>::report_instability(std::uint32_t sphere, const std::string& what) const {
+  const InteractionStiffness& stiffest = time_step_.interactions[time_step_.stiffest];
+  const double ratio = time_step_.time_step_s / stiffest.critical_time_step_s;
+  std::ostringstream msg;
+  msg << "run stopped at step " << state_.step << " (t = " << state_.time_s << " s): sphere " << sphere;
+  if (state_.particles.rod[sphere] != no_rod) msg << " (rod " << state_.particles.rod[sphere] << ")";
+  msg << " " << what << ". The time step " << time_step_.time_step_s << " s is " << ratio
+      << " of the stability limit of the " << stiffest.name << "; ";
+  if (ratio > 0.5) {
+    msg << "likely cause: the time step is too close to that limit";
+  } else {
+    msg << "likely cause: a contact overloaded (spheres started deeply overlapped, a wall moved too fast for "
+           "the contact stiffness, or a force parameter is far off)";
+  }
+  throw InstabilityError(msg.str(), state_.step, sphere);
+}
+
+template <int D> SceneState<D> System<D>::state() const {
+  SceneState<D> s = state_;
+  const auto n = static_cast<std::uint32_t>(state_.particles.size());
+  const bool tangential = sphere_features_.tangential;
+  const bool rolling = sphere_features_.rolling;
+  for (std::uint32_t i = 0; i < n && (tangential || rolling); ++i) {
+    for (std::uint32_t k = neighbours_.first[i]; k < neighbours_.first[i + 1]; ++k) {
+      PairHistory<D> h;
+      h.first = i;
+      h.second = neighbours_.partner[k];
+      if (tangential) h.tangential_spring_m = neighbours_.tangential_spring_m[k];
+      if (rolling) h.rolling_spring_m = neighbours_.rolling_spring_m[k];
+      if (!h.tangential_spring_m.isZero(0.0) || !h.rolling_spring_m.isZero(0.0)) s.pair_history.push_back(h);
+    }
+  }
+  for (std::size_t w = 0; w < wall_contacts_.size(); ++w) {
+    const WallContacts<D>& near = wall_contacts_[w];
+    for (std::size_t k = 0; k < near.sphere.size(); ++k) {
+      WallHistory<D> h;
+      h.wall = static_cast<std::uint32_t>(w);
+      h.sphere = near.sphere[k];
+      if (wall_features_.tangential) h.tangential_spring_m = near.tangential_spring_m[k];
+      if (wall_features_.rolling) h.rolling_spring_m = near.rolling_spring_m[k];
+      if (!h.tangential_spring_m.isZero(0.0) || !h.rolling_spring_m.isZero(0.0)) s.wall_history.push_back(h);
+    }
+  }
+  return s;
+}
+
+template class System<2>;
+template class System<3>;
+
+} // namespace benderlab::dem
