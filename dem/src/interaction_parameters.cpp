@@ -57,9 +57,9 @@ void validate_contact(const ContactParameters& c, const std::string& which) {
 
 } // namespace
 
-void validate(const InteractionParameters& p) {
+void validate(const InteractionParameters& p, bool has_walls) {
   validate_contact(p.sphere_contact, "sphere contact");
-  validate_contact(p.wall_contact, "wall contact");
+  if (has_walls) validate_contact(p.wall_contact, "wall contact");
   require_non_negative(p.coulomb.stiffness_n_m, "Coulombian stiffness", "N/m");
   require_non_negative(p.coulomb.range_m, "Coulombian range", "m");
   require_non_negative(p.bond_rest_overlap_m, "bond rest overlap", "m");

@@ -85,7 +85,7 @@ System<D>::System(SceneState<D> state, SystemSettings settings)
 template <int D> void System<D>::validate_scene() const {
   const SceneState<D>& s = state_;
   require_sizes(s.particles);
-  validate(s.parameters);
+  validate(s.parameters, !s.walls.empty());
   const std::size_t n = s.particles.size();
   for (int a = 0; a < D; ++a) {
     const auto axis = static_cast<std::size_t>(a);

@@ -44,7 +44,7 @@ InteractionParameters thesis_table_3_1(double coulomb_stiffness_n_m, double back
 
 
 // Throws std::invalid_argument naming the parameter (and its unit) that is negative, non-finite,
-// or, for the normal stiffness, not positive.
-void validate(const InteractionParameters& parameters);
+// or, for the normal stiffness, not positive. The wall contact is checked only when there are walls.
+void validate(const InteractionParameters& parameters, bool has_walls = true);
 
 } // namespace benderlab::dem

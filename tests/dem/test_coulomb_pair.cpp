@@ -1,0 +1,109 @@
+#include <catch2/catch.hpp>
+
+#include "dem/dem_scenes.hpp"
+
+#include <cmath>
+#include <numbers>
+
+using namespace dem_test;
+
+// Appendix B two-sphere checks in SI: spheres of R = 1 m and 1 kg, kn = 1e6 N/m (Tables B1, B2),
+// Coulombian ramp of stiffness kCoul = F_max / F_range over the gap range F_range.
+namespace {
+
+constexpr double radius_m = 1.0;
+const double unit_mass_density = 3.0 / (4.0 * std::numbers::pi); // 1 kg spheres
+
+InteractionParameters appendix_b(double coulomb_max_force_n, double range_m) {
+  InteractionParameters p;
+  p.sphere_contact.normal_stiffness_n_m = 1e6;
+  p.coulomb = {coulomb_max_force_n / range_m, range_m};
+  return p;
+}
+
+SceneState<2> pair_at(const InteractionParameters& p, double overlap_m, double speed_m_s, std::int8_t qa,
+                      std::int8_t qb) {
+  SceneState<2> s;
+  s.parameters = p;
+  for (int side : {-1, 1}) {
+    SphereSpec<2> sphere;
+    sphere.radius_m = radius_m;
+    sphere.density_kg_m3 = unit_mass_density;
+    sphere.position_m = Vec<2>(side * (radius_m - 0.5 * overlap_m), 0.0);
+    sphere.velocity_m_s = Vec<2>(-0.5 * side * speed_m_s, 0.0);
+    sphere.charge = side < 0 ? qa : qb;
+    s.particles.add(sphere);
+  }
+  return s;
+}
+
+// Normal force on the right sphere (positive pushes the spheres apart) and the elastic energy.
+struct Static {
+  double force_n;
+  double energy_j;
+};
+
+Static at_rest(const InteractionParameters& p, double overlap_m, std::int8_t qa, std::int8_t qb) {
+  const System<2> system(pair_at(p, overlap_m, 0.0, qa, qb), {});
+  return {system.particles().force[1].x(), system.energies().elastic_j()};
+}
+
+double contact_time(const InteractionParameters& p, double gap_m, double speed_m_s, std::int8_t qa,
+                    std::int8_t qb) {
+  System<2> system(pair_at(p, -gap_m, speed_m_s, qa, qb), {});
+  double previous = overlap_of_pair(system);
+  while (system.time_s() < 10.0) {
+    system.step();
+    const double overlap = overlap_of_pair(system);
+    if (overlap > 0.0) return system.time_s() - system.time_step_s() * overlap / (overlap - previous);
+    previous = overlap;
+  }
+  return -1.0;
+}
+
+} // namespace
+
+TEST_CASE("the Appendix B force-overlap law is the ramp and its energy is its integral",
+          "[dem][coulomb]") {
+  for (double range : {0.5, 1.0, 2.0}) {       // Table B2
+    for (double max_force : {10.0, 30.0}) {    // Table B1
+      const InteractionParameters p = appendix_b(max_force, range);
+      const double k = max_force / range;
+      for (auto [qa, qb, sign] : {std::tuple{1, 1, 1.0}, std::tuple{1, -1, -1.0}, std::tuple{-1, -1, 1.0},
+                                  std::tuple{0, -1, 0.0}}) {
+        const auto a = static_cast<std::int8_t>(qa);
+        const auto b = static_cast<std::int8_t>(qb);
+        for (double overlap : {-1.2 * range, -0.7 * range, -0.3 * range, 1e-6, 1e-5}) {
+          const double expected = 1e6 * std::max(overlap, 0.0) + sign * k * std::clamp(overlap + range, 0.0, range);
+          CHECK(at_rest(p, overlap, a, b).force_n == Approx(expected).margin(1e-9 * max_force));
+          const double h = 1e-7;
+          const double slope = (at_rest(p, overlap + h, a, b).energy_j - at_rest(p, overlap - h, a, b).energy_j) /
+                               (2.0 * h);
+          CHECK(slope == Approx(expected).epsilon(1e-5).margin(1e-6));
+        }
+      }
+    }
+  }
+}
+
+// Inside the range the relative motion is harmonic: s'' = -+ (kCoul / m_eff) s for the penetration s
+// of the range, so contact comes asin(w r / v)/w (repulsion) or asinh(w r / v)/w (attraction) after
+// the spheres enter it, instead of r / v.
+TEST_CASE("repulsion slows the approach and attraction speeds it as the ramp predicts",
+          "[dem][coulomb]") {
+  const double speed = 10.0;
+  const double gap = 2.5;
+  for (double range : {0.5, 1.0, 2.0}) {
+    const InteractionParameters p = appendix_b(10.0 * range, range); // kCoul = 10 N/m, Table B2
+    const double w = std::sqrt(10.0 / 0.5);
+    const double entering = (gap - range) / speed;
+    const double neutral = contact_time(p, gap, speed, 0, 0);
+    const double repelled = contact_time(p, gap, speed, 1, 1);
+    const double attracted = contact_time(p, gap, speed, 1, -1);
+    CHECK(neutral == Approx(gap / speed).epsilon(1e-4));
+    CHECK(repelled == Approx(entering + std::asin(w * range / speed) / w).epsilon(1e-3));
+    CHECK(attracted == Approx(entering + std::asinh(w * range / speed) / w).epsilon(1e-3));
+    CHECK(repelled > neutral);
+    CHECK(attracted < neutral);
+  }
+}
