@@ -5,13 +5,18 @@ include(Catch)
 add_library(benderlab_catch_main OBJECT catch_main.cpp)
 target_link_libraries(benderlab_catch_main PUBLIC Catch2::Catch2)
 
-# Sanitizer builds: leaks that third-party libraries keep until exit are not ours.
+# Sanitizer builds: leaks that third-party libraries keep until exit are not ours (the programs
+# that plot load them). One variable per program: catch_discover_tests passes a single value.
 set(sanitizer_environment "")
 if(BENDERLAB_SANITIZE)
   set(sanitizer_environment "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/sanitizer/lsan.supp")
 endif()
+# OpenMP threads that spin while they wait starve each other when ctest runs programs side by side
+# on few cores; passive waiting keeps the multi-threaded DEM tests quick there.
+set(dem_environment "OMP_WAIT_POLICY=passive")
 
-# One test program per module, from tests/<module>/*.cpp, each TEST_CASE a ctest test.
+# One test program per module, from tests/<module>/*.cpp, each TEST_CASE a ctest test, run with
+# the environment `${module}_environment` when set, else the sanitizer one.
 function(benderlab_add_test_program module)
   file(GLOB sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${module}/*.cpp")
   add_executable(test_${module} ${sources} $<TARGET_OBJECTS:benderlab_catch_main>)
@@ -20,7 +25,11 @@ function(benderlab_add_test_program module)
   target_compile_definitions(test_${module} PRIVATE
     BENDERLAB_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
     BENDERLAB_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
-  catch_discover_tests(test_${module} TEST_PREFIX "${module}: " PROPERTIES ENVIRONMENT "${sanitizer_environment}")
+  set(environment "${sanitizer_environment}")
+  if(DEFINED ${module}_environment)
+    set(environment "${${module}_environment}")
+  endif()
+  catch_discover_tests(test_${module} TEST_PREFIX "${module}: " PROPERTIES ENVIRONMENT "${environment}")
 endfunction()
 
 benderlab_add_test_program(signal benderlab::signal)

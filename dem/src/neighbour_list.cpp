@@ -1,5 +1,7 @@
 #include "benderlab/dem/neighbour_list.hpp"
 
+#include "number_text.hpp"
+
 #include "cell_grid.hpp"
 
 #include <algorithm>
@@ -53,9 +55,9 @@ void build_neighbour_list(const Box<D>& box, const Particles<D>& particles,
   const Vec<D> length = box.length_m();
   for (int a = 0; a < D; ++a) {
     if (box.periodic[static_cast<std::size_t>(a)] && length[a] < 2.0 * cutoff) {
-      throw std::invalid_argument("neighbour search: periodic box length " + std::to_string(length[a]) +
+      throw std::invalid_argument("neighbour search: periodic box length " + number_text(length[a]) +
                                   " m along axis " + std::to_string(a) +
-                                  " is shorter than two cut-offs (" + std::to_string(2.0 * cutoff) +
+                                  " is shorter than two cut-offs (" + number_text(2.0 * cutoff) +
                                   " m)");
     }
   }

@@ -1,5 +1,7 @@
 #include "benderlab/dem/particles.hpp"
 
+#include "number_text.hpp"
+
 #include "benderlab/dem/collision.hpp"
 
 #include <cmath>
@@ -29,10 +31,10 @@ template <int D> std::size_t Particles<D>::add(const SphereSpec<D>& sphere) {
     throw std::invalid_argument(msg.str());
   };
   if (!(sphere.radius_m > 0.0) || !std::isfinite(sphere.radius_m)) {
-    refuse("radius " + std::to_string(sphere.radius_m) + " m must be positive and finite");
+    refuse("radius " + number_text(sphere.radius_m) + " m must be positive and finite");
   }
   if (!(sphere.density_kg_m3 > 0.0) || !std::isfinite(sphere.density_kg_m3)) {
-    refuse("density " + std::to_string(sphere.density_kg_m3) + " kg/m^3 must be positive and finite");
+    refuse("density " + number_text(sphere.density_kg_m3) + " kg/m^3 must be positive and finite");
   }
   if (sphere.charge < -1 || sphere.charge > 1) {
     refuse("charge " + std::to_string(sphere.charge) + " must be -1, 0 or +1");

@@ -1,5 +1,7 @@
 #include "benderlab/dem/rods.hpp"
 
+#include "number_text.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -10,7 +12,7 @@ template <int D>
 void add_rod(const RodSpec<D>& rod, Particles<D>& particles, std::vector<Bond>& bonds) {
   if (rod.sphere_count < 1) throw std::invalid_argument("rod: sphere count must be at least 1");
   if (!(rod.overlap_m >= 0.0) || !(rod.overlap_m < 2.0 * rod.radius_m)) {
-    throw std::invalid_argument("rod: overlap " + std::to_string(rod.overlap_m) +
+    throw std::invalid_argument("rod: overlap " + number_text(rod.overlap_m) +
                                 " m must lie in [0, 2 R)");
   }
   if (!rod.axis.allFinite() || std::abs(rod.axis.norm() - 1.0) > 1e-12) {

@@ -1,5 +1,7 @@
 #include "benderlab/dem/time_step.hpp"
 
+#include "number_text.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -68,10 +70,10 @@ TimeStepChoice choose_time_step(const Particles<D>& particles, const SceneStiffn
   if (particles.size() == 0) throw std::invalid_argument("time step: the scene has no spheres");
   if (!(fraction > 0.0 && fraction < 1.0)) {
     throw std::invalid_argument("time step: fraction of the collision time must lie in (0, 1), got " +
-                                std::to_string(fraction));
+                                number_text(fraction));
   }
   if (!(requested_s >= 0.0) || !std::isfinite(requested_s)) {
-    throw std::invalid_argument("time step: requested " + std::to_string(requested_s) +
+    throw std::invalid_argument("time step: requested " + number_text(requested_s) +
                                 " s must be finite and >= 0 (0 chooses it)");
   }
   const InteractionParameters& p = *scene.parameters;
@@ -94,7 +96,7 @@ TimeStepChoice choose_time_step(const Particles<D>& particles, const SceneStiffn
   }
   for (const auto& e : choice.interactions) {
     if (!(e.angular_frequency_rad_s > 0.0) || !std::isfinite(e.angular_frequency_rad_s)) {
-      throw std::invalid_argument("time step: " + e.name + " has stiffness " + std::to_string(e.stiffness_n_m) +
+      throw std::invalid_argument("time step: " + e.name + " has stiffness " + number_text(e.stiffness_n_m) +
                                   " N/m; it must be positive and finite");
     }
   }

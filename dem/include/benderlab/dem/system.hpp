@@ -64,6 +64,7 @@ public:
 
   // The full state including contact history, as a snapshot stores it.
   SceneState<D> state() const;
+  const Box<D>& box() const { return state_.box; }
   const Particles<D>& particles() const { return state_.particles; }
   const std::vector<Wall<D>>& walls() const { return state_.walls; }
   Wall<D>& wall(std::size_t index) { return state_.walls.at(index); }
