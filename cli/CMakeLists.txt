@@ -1,7 +1,7 @@
 file(GLOB cli_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
 add_executable(benderlab ${cli_sources})
 target_link_libraries(benderlab PRIVATE
-  benderlab::signal benderlab::models benderlab::dem benderlab::waves
+  benderlab::signal benderlab::models benderlab::dem benderlab::waves benderlab::experiments
   CLI11::CLI11 nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus fmt::fmt
   PkgConfig::PLPLOT GSL::gsl benderlab_build_flags)
 install(TARGETS benderlab RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

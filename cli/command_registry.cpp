@@ -8,6 +8,7 @@ Command analyse_command();
 Command filter_command();
 Command inspect_command();
 Command unsat_command();
+Command dem_command();
 
 const std::vector<Command>& all_commands() {
   static const std::vector<Command> commands = {
@@ -16,6 +17,7 @@ const std::vector<Command>& all_commands() {
       filter_command(),
       inspect_command(),
       unsat_command(),
+      dem_command(),
   };
   return commands;
 }

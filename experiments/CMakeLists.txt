@@ -1,0 +1,3 @@
+benderlab_add_module(experiments
+  PUBLIC_DEPENDS benderlab::dem
+  PRIVATE_DEPENDS tomlplusplus::tomlplusplus)
