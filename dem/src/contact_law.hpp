@@ -23,8 +23,11 @@ namespace benderlab::dem {
 template <int D> struct ContactPoint {
   Vec<D> normal;            // unit, from the partner towards sphere i
   double overlap_m;         // > 0
-  Vec<D> branch_i;          // centre of i to the contact point
-  Vec<D> branch_j;          // centre of the partner to the contact point
+  // Distances from the centres to the contact point: it lies at -lever_i n from i and at
+  // +lever_j n from the partner, so a force f there turns i by -lever_i n x f and the partner
+  // (receiving -f) by -lever_j n x f.
+  double lever_i_m;
+  double lever_j_m;
   Vec<D> velocity_m_s;      // of i relative to the partner, at the contact point
   Spin<D> relative_spin;    // omega_i - omega_partner
   double effective_radius_m;
@@ -69,8 +72,9 @@ inline ContactResponse<D> contact_response(const ContactPoint<D>& c, const Conta
     const Vec<D> ft = capped_spring(*tangential_spring, slip_rate, c.normal, p.tangential_stiffness_n_m,
                                     p.tangential_damping_kg_s, p.friction_coefficient * support, dt);
     r.force_on_i += ft;
-    r.torque_on_i += torque_of(c.branch_i, ft);
-    r.torque_on_j -= torque_of(c.branch_j, ft);
+    const Spin<D> turn = torque_of(c.normal, ft);
+    r.torque_on_i -= c.lever_i_m * turn;
+    r.torque_on_j -= c.lever_j_m * turn;
   }
   if constexpr (Rolling) {
     const Vec<D> rolling_rate = -c.effective_radius_m * cross(c.relative_spin, c.normal);

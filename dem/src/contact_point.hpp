@@ -12,11 +12,12 @@ inline ContactPoint<D> sphere_contact_point(const Vec<D>& separation, double dis
                                             const Vec<D>& velocity_j, const Spin<D>& spin_i,
                                             const Spin<D>& spin_j) {
   ContactPoint<D> c;
-  c.normal = separation / distance;
+  c.normal = separation * (1.0 / distance);
   c.overlap_m = radius_i + radius_j - distance;
-  c.branch_i = -(radius_i - 0.5 * c.overlap_m) * c.normal;
-  c.branch_j = (radius_j - 0.5 * c.overlap_m) * c.normal;
-  c.velocity_m_s = velocity_i + cross(spin_i, c.branch_i) - velocity_j - cross(spin_j, c.branch_j);
+  c.lever_i_m = radius_i - 0.5 * c.overlap_m;
+  c.lever_j_m = radius_j - 0.5 * c.overlap_m;
+  // v_i + w_i x (-lever_i n) - v_j - w_j x (lever_j n)
+  c.velocity_m_s = velocity_i - velocity_j - cross(c.lever_i_m * spin_i + c.lever_j_m * spin_j, c.normal);
   c.relative_spin = spin_i - spin_j;
   c.effective_radius_m = radius_i * radius_j / (radius_i + radius_j);
   return c;
@@ -30,9 +31,9 @@ inline ContactPoint<D> wall_contact_point(const Vec<D>& normal, double gap, doub
   ContactPoint<D> c;
   c.normal = normal;
   c.overlap_m = radius - gap;
-  c.branch_i = -gap * normal;
-  c.branch_j = Vec<D>::Zero();
-  c.velocity_m_s = velocity + cross(spin, c.branch_i) - wall_speed_m_s * normal;
+  c.lever_i_m = gap;
+  c.lever_j_m = 0.0;
+  c.velocity_m_s = velocity - gap * cross(spin, normal) - wall_speed_m_s * normal;
   c.relative_spin = spin;
   c.effective_radius_m = radius;
   return c;

@@ -11,7 +11,9 @@ template <int D, bool Periodic, bool Tangential, bool Rolling, bool Charges>
 void pair_kernel(const PairLoop<D>& loop, ForceSink<D> sink) {
   const Particles<D>& p = *loop.particles;
   NeighbourList<D>& list = *loop.list;
-  const ContactParameters& contact = loop.parameters->sphere_contact;
+  // Copies, not references: the force stores below could alias them and force reloads.
+  const ContactParameters contact = loop.parameters->sphere_contact;
+  const MinimumImage<D> image(*loop.box);
   const double coulomb_k = loop.parameters->coulomb.stiffness_n_m;
   const double range = Charges ? loop.parameters->coulomb.range_m : 0.0;
   Vec<D>* tangential = Tangential ? list.tangential_spring_m.data() : nullptr;
@@ -25,7 +27,7 @@ void pair_kernel(const PairLoop<D>& loop, ForceSink<D> sink) {
     for (std::uint32_t k = list.first[i]; k < list.first[i + 1]; ++k) {
       const std::uint32_t j = list.partner[k];
       Vec<D> d = xi - p.position[j];
-      if constexpr (Periodic) d = minimum_image(*loop.box, d);
+      if constexpr (Periodic) d = image(d);
       const double touch = ri + p.radius[j];
       const double reach = touch + range;
       const double distance_sq = d.squaredNorm();

@@ -235,12 +235,16 @@ template <int D> void System<D>::compute_forces() {
   }
 }
 
-template <int D> void System<D>::drift() {
+// The first half kick and the drift in one pass over the spheres.
+template <int D> void System<D>::kick_and_drift() {
   Particles<D>& p = state_.particles;
   const double dt = time_step_.time_step_s;
+  const double half = 0.5 * dt;
   const double step_limit_sq = 0.25 * search_.skin_m * search_.skin_m;
   double largest = largest_drift_sq_;
   for (std::uint32_t i = 0; i < p.size(); ++i) {
+    p.velocity[i] += half * p.inverse_mass[i] * p.force[i];
+    p.angular_velocity[i] += half * p.inverse_inertia[i] * p.torque[i];
     const Vec<D> move = dt * p.velocity[i];
     const double move_sq = move.squaredNorm();
     if (!(move_sq <= step_limit_sq)) {
@@ -265,11 +269,7 @@ template <int D> void System<D>::step() {
   Particles<D>& p = state_.particles;
   const double dt = time_step_.time_step_s;
   const double half = 0.5 * dt;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    p.velocity[i] += half * p.inverse_mass[i] * p.force[i];
-    p.angular_velocity[i] += half * p.inverse_inertia[i] * p.torque[i];
-  }
-  drift();
+  kick_and_drift();
   double wall_shift = 0.0;
   for (std::size_t w = 0; w < state_.walls.size(); ++w) {
     state_.walls[w].advance(state_.time_s, dt);

@@ -43,18 +43,30 @@ std::vector<std::pair<std::uint32_t, std::uint32_t>>
 brute_force_pairs(const Box<D>& box, const Particles<D>& particles, double interaction_range_m);
 
 // Separation x_i - x_j under the minimum-image convention on periodic axes, for spheres inside the
-// box (|separation| < L): one comparison per axis, the same arithmetic wherever it is used.
-template <int D> inline Vec<D> minimum_image(const Box<D>& box, Vec<D> separation) {
-  for (int a = 0; a < D; ++a) {
-    if (!box.periodic[static_cast<std::size_t>(a)]) continue;
-    const double length = box.upper_m[a] - box.lower_m[a];
-    if (separation[a] > 0.5 * length) {
-      separation[a] -= length;
-    } else if (separation[a] < -0.5 * length) {
-      separation[a] += length;
+// box (|separation| < L): one comparison per axis. Built once per loop, so that the box lengths
+// sit in registers instead of being reloaded after every force store.
+template <int D> class MinimumImage {
+public:
+  explicit MinimumImage(const Box<D>& box) : periodic_(box.periodic), length_(box.length_m()) {}
+  Vec<D> operator()(Vec<D> separation) const {
+    for (int a = 0; a < D; ++a) {
+      if (!periodic_[static_cast<std::size_t>(a)]) continue;
+      if (separation[a] > 0.5 * length_[a]) {
+        separation[a] -= length_[a];
+      } else if (separation[a] < -0.5 * length_[a]) {
+        separation[a] += length_[a];
+      }
     }
+    return separation;
   }
-  return separation;
+
+private:
+  std::array<bool, D> periodic_;
+  Vec<D> length_;
+};
+
+template <int D> inline Vec<D> minimum_image(const Box<D>& box, const Vec<D>& separation) {
+  return MinimumImage<D>(box)(separation);
 }
 
 // Moves a position into the box on periodic axes.

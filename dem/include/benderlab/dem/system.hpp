@@ -90,7 +90,7 @@ private:
   void rebuild_neighbours();
   void restore_history();
   void compute_forces();
-  void drift();
+  void kick_and_drift();
   [[noreturn]] void report_instability(std::uint32_t sphere, const std::string& what) const;
 
   SceneState<D> state_;
