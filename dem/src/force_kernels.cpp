@@ -114,11 +114,12 @@ template <int D>
 std::optional<std::size_t> add_bond_forces(const Box<D>& box, const Particles<D>& p,
                                            const InteractionParameters& parameters,
                                            const ContactFeatures& features, const std::vector<Bond>& bonds,
+                                           const std::vector<std::uint32_t>& which,
                                            std::vector<Vec<D>>& tangential, std::vector<Vec<D>>& rolling,
                                            double dt_s, ForceSink<D> sink) {
   const ContactParameters& contact = parameters.sphere_contact;
   const double pull = -contact.normal_stiffness_n_m * parameters.bond_rest_overlap_m;
-  for (std::size_t b = 0; b < bonds.size(); ++b) {
+  for (const std::uint32_t b : which) {
     const std::uint32_t i = bonds[b].first;
     const std::uint32_t j = bonds[b].second;
     const Vec<D> d = minimum_image(box, Vec<D>(p.position[i] - p.position[j]));
@@ -168,11 +169,11 @@ template PairKernel<2> select_pair_kernel<2>(bool, const ContactFeatures&);
 template PairKernel<3> select_pair_kernel<3>(bool, const ContactFeatures&);
 template std::optional<std::size_t> add_bond_forces(const Box<2>&, const Particles<2>&,
                                                     const InteractionParameters&, const ContactFeatures&,
-                                                    const std::vector<Bond>&, std::vector<Vec<2>>&,
+                                                    const std::vector<Bond>&, const std::vector<std::uint32_t>&, std::vector<Vec<2>>&,
                                                     std::vector<Vec<2>>&, double, ForceSink<2>);
 template std::optional<std::size_t> add_bond_forces(const Box<3>&, const Particles<3>&,
                                                     const InteractionParameters&, const ContactFeatures&,
-                                                    const std::vector<Bond>&, std::vector<Vec<3>>&,
+                                                    const std::vector<Bond>&, const std::vector<std::uint32_t>&, std::vector<Vec<3>>&,
                                                     std::vector<Vec<3>>&, double, ForceSink<3>);
 template void add_wall_forces(const Particles<2>&, const ContactParameters&, const ContactFeatures&, double,
                               std::vector<Wall<2>>&, std::vector<WallContacts<2>>&, double, ForceSink<2>);

@@ -35,12 +35,13 @@ template <int D> using PairKernel = void (*)(const PairLoop<D>&, ForceSink<D>);
 
 template <int D> PairKernel<D> select_pair_kernel(bool periodic, const ContactFeatures& features);
 
-// Bonds: the contact law plus the constant pull. Returns the index of a bond whose spheres no
-// longer overlap (the bond has failed), or nothing.
+// Bonds: the contact law plus the constant pull, for the bonds listed in `which` (in that order).
+// Returns the index of the first of them whose spheres no longer overlap (the bond has failed).
 template <int D>
 std::optional<std::size_t> add_bond_forces(const Box<D>& box, const Particles<D>& particles,
                                            const InteractionParameters& parameters,
                                            const ContactFeatures& features, const std::vector<Bond>& bonds,
+                                           const std::vector<std::uint32_t>& which,
                                            std::vector<Vec<D>>& tangential, std::vector<Vec<D>>& rolling,
                                            double dt_s, ForceSink<D> sink);
 

@@ -41,6 +41,11 @@ template <int D> void carry_wall_history(const WallContacts<D>& old, WallContact
   }
 }
 
+// Threads take blocks of spheres in turn (block b goes to thread b mod T): the work of a dense
+// and a loose region is shared, and the split does not depend on the neighbour list, so a
+// restarted run adds its forces in the same order.
+constexpr std::uint32_t spheres_per_block = 256;
+
 int this_thread() {
 #ifdef _OPENMP
   return omp_get_thread_num();
@@ -75,6 +80,12 @@ System<D>::System(SceneState<D> state, SystemSettings settings)
   const auto extra_threads = static_cast<std::size_t>(settings_.threads - 1);
   thread_force_.assign(extra_threads, std::vector<Vec<D>>(state_.particles.size()));
   thread_torque_.assign(extra_threads, std::vector<Spin<D>>(state_.particles.size()));
+  // Bonds are shared out by their first sphere; any fixed split keeps a thread count deterministic.
+  thread_bonds_.assign(static_cast<std::size_t>(settings_.threads), {});
+  for (std::uint32_t b = 0; b < bonds; ++b) {
+    const std::uint32_t block = state_.bonds[b].first / spheres_per_block;
+    thread_bonds_[block % static_cast<std::uint32_t>(settings_.threads)].push_back(b);
+  }
 
   rebuild_neighbours();
   restore_history();
@@ -177,29 +188,38 @@ template <int D> void System<D>::restore_history() {
 template <int D> void System<D>::compute_forces() {
   Particles<D>& p = state_.particles;
   const double dt = time_step_.time_step_s;
-  std::fill(p.force.begin(), p.force.end(), Vec<D>::Zero());
-  std::fill(p.torque.begin(), p.torque.end(), zero_spin<D>());
+  const auto clear = [](std::vector<Vec<D>>& force, std::vector<Spin<D>>& torque) {
+    std::fill(force.begin(), force.end(), Vec<D>::Zero());
+    std::fill(torque.begin(), torque.end(), zero_spin<D>());
+  };
   const PairKernel<D> kernel = select_pair_kernel<D>(state_.box.any_periodic(), sphere_features_);
   const auto n = static_cast<std::uint32_t>(p.size());
   const int threads = settings_.threads;
+  // Pairs, then bonds, of one thread into one sink; returns a failed bond, if any.
+  const auto pairs_and_bonds = [&](std::uint32_t t, ForceSink<D> sink) {
+    const auto stride = spheres_per_block * static_cast<std::uint32_t>(threads);
+    for (std::uint32_t first = t * spheres_per_block; first < n; first += stride) {
+      const std::uint32_t end = std::min(n, first + spheres_per_block);
+      kernel({&state_.box, &p, &state_.parameters, &neighbours_, dt, first, end}, sink);
+    }
+    if (thread_bonds_[t].empty()) return std::optional<std::size_t>{};
+    return add_bond_forces(state_.box, p, state_.parameters, sphere_features_, state_.bonds, thread_bonds_[t],
+                           state_.bond_tangential_spring_m, state_.bond_rolling_spring_m, dt, sink);
+  };
+  std::optional<std::size_t> failed;
   if (threads == 1) {
-    kernel({&state_.box, &p, &state_.parameters, &neighbours_, dt, 0, n}, {p.force.data(), p.torque.data()});
+    clear(p.force, p.torque);
+    failed = pairs_and_bonds(0, {p.force.data(), p.torque.data()});
   } else {
+    std::vector<std::optional<std::size_t>> failed_in(static_cast<std::size_t>(threads));
 #pragma omp parallel num_threads(threads)
     {
       const auto t = static_cast<std::uint32_t>(this_thread());
-      const auto count = static_cast<std::uint32_t>(threads);
-      const auto first = static_cast<std::uint32_t>(std::uint64_t{n} * t / count);
-      const auto end = static_cast<std::uint32_t>(std::uint64_t{n} * (t + 1) / count);
-      ForceSink<D> sink{p.force.data(), p.torque.data()};
-      if (t > 0) {
-        auto& force = thread_force_[t - 1];
-        auto& torque = thread_torque_[t - 1];
-        std::fill(force.begin(), force.end(), Vec<D>::Zero());
-        std::fill(torque.begin(), torque.end(), zero_spin<D>());
-        sink = {force.data(), torque.data()};
-      }
-      kernel({&state_.box, &p, &state_.parameters, &neighbours_, dt, first, end}, sink);
+      // Thread 0 sums into the particles' arrays, the others into their own; each clears its own.
+      auto& force = t == 0 ? p.force : thread_force_[t - 1];
+      auto& torque = t == 0 ? p.torque : thread_torque_[t - 1];
+      clear(force, torque);
+      failed_in[t] = pairs_and_bonds(t, {force.data(), torque.data()});
 #pragma omp barrier
       // Fixed-order reduction: thread 0's sums first, then thread 1's, ...
 #pragma omp for schedule(static)
@@ -210,21 +230,20 @@ template <int D> void System<D>::compute_forces() {
         }
       }
     }
-  }
-  const ForceSink<D> sink{p.force.data(), p.torque.data()};
-  if (!state_.bonds.empty()) {
-    const auto failed = add_bond_forces(state_.box, p, state_.parameters, sphere_features_, state_.bonds,
-                                        state_.bond_tangential_spring_m, state_.bond_rolling_spring_m, dt, sink);
-    if (failed) {
-      const Bond& b = state_.bonds[*failed];
-      std::ostringstream msg;
-      msg << "bond " << *failed << " between spheres " << b.first << " and " << b.second << " of rod "
-          << p.rod[b.first] << " separated: the pull kn * delta_bond = "
-          << state_.parameters.sphere_contact.normal_stiffness_n_m * state_.parameters.bond_rest_overlap_m
-          << " N was exceeded (rods do not break in this model; the loading is too violent for the bonds)";
-      report_instability(b.first, msg.str());
+    for (const auto& f : failed_in) {
+      if (f && (!failed || *f < *failed)) failed = f;
     }
   }
+  if (failed) {
+    const Bond& b = state_.bonds[*failed];
+    std::ostringstream msg;
+    msg << "bond " << *failed << " between spheres " << b.first << " and " << b.second << " of rod "
+        << p.rod[b.first] << " separated: the pull kn * delta_bond = "
+        << state_.parameters.sphere_contact.normal_stiffness_n_m * state_.parameters.bond_rest_overlap_m
+        << " N was exceeded (rods do not break in this model; the loading is too violent for the bonds)";
+    report_instability(b.first, msg.str());
+  }
+  const ForceSink<D> sink{p.force.data(), p.torque.data()};
   if (!state_.walls.empty()) {
     add_wall_forces(p, state_.parameters.wall_contact, wall_features_, state_.time_s - 0.5 * dt, state_.walls,
                     wall_contacts_, dt, sink);
@@ -235,40 +254,60 @@ template <int D> void System<D>::compute_forces() {
   }
 }
 
-// The first half kick and the drift in one pass over the spheres.
+// The first half kick and the drift in one pass over the spheres. A sphere that moves too far or
+// becomes non-finite is reported after the loop (the lowest such index, whatever the threads).
 template <int D> void System<D>::kick_and_drift() {
   Particles<D>& p = state_.particles;
   const double dt = time_step_.time_step_s;
   const double half = 0.5 * dt;
   const double step_limit_sq = 0.25 * search_.skin_m * search_.skin_m;
+  const MinimumImage<D> image(state_.box);
+  const auto n = static_cast<std::int64_t>(p.size());
   double largest = largest_drift_sq_;
-  for (std::uint32_t i = 0; i < p.size(); ++i) {
+  std::int64_t first_bad = n;
+  const int threads = settings_.threads;
+#pragma omp parallel for num_threads(threads) if (threads > 1) schedule(static) \
+    reduction(max : largest) reduction(min : first_bad)
+  for (std::int64_t k = 0; k < n; ++k) {
+    const auto i = static_cast<std::size_t>(k);
     p.velocity[i] += half * p.inverse_mass[i] * p.force[i];
     p.angular_velocity[i] += half * p.inverse_inertia[i] * p.torque[i];
     const Vec<D> move = dt * p.velocity[i];
-    const double move_sq = move.squaredNorm();
-    if (!(move_sq <= step_limit_sq)) {
-      std::ostringstream msg;
-      if (std::isfinite(move_sq)) {
-        msg << "moved " << std::sqrt(move_sq) << " m in one step (speed " << std::sqrt(move_sq) / dt
-            << " m/s), more than half the neighbour skin";
-      } else {
-        msg << "has a non-finite velocity or force";
-      }
-      report_instability(i, msg.str());
-    }
+    if (!(move.squaredNorm() <= step_limit_sq)) first_bad = std::min(first_bad, k);
     p.position[i] += move;
     wrap_into_box(state_.box, p.position[i]);
-    const Vec<D> drift = minimum_image(state_.box, Vec<D>(p.position[i] - reference_position_[i]));
-    largest = std::max(largest, drift.squaredNorm());
+    largest = std::max(largest, image(Vec<D>(p.position[i] - reference_position_[i])).squaredNorm());
+  }
+  if (first_bad < n) {
+    const auto i = static_cast<std::uint32_t>(first_bad);
+    const double move = dt * p.velocity[i].norm();
+    std::ostringstream msg;
+    if (std::isfinite(move)) {
+      msg << "moved " << move << " m in one step (speed " << move / dt << " m/s), more than half the neighbour skin";
+    } else {
+      msg << "has a non-finite velocity or force";
+    }
+    report_instability(i, msg.str());
   }
   largest_drift_sq_ = largest;
 }
 
-template <int D> void System<D>::step() {
+// The second half kick, once the new forces are known.
+template <int D> void System<D>::kick() {
   Particles<D>& p = state_.particles;
+  const double half = 0.5 * time_step_.time_step_s;
+  const auto n = static_cast<std::int64_t>(p.size());
+  const int threads = settings_.threads;
+#pragma omp parallel for num_threads(threads) if (threads > 1) schedule(static)
+  for (std::int64_t k = 0; k < n; ++k) {
+    const auto i = static_cast<std::size_t>(k);
+    p.velocity[i] += half * p.inverse_mass[i] * p.force[i];
+    p.angular_velocity[i] += half * p.inverse_inertia[i] * p.torque[i];
+  }
+}
+
+template <int D> void System<D>::step() {
   const double dt = time_step_.time_step_s;
-  const double half = 0.5 * dt;
   kick_and_drift();
   double wall_shift = 0.0;
   for (std::size_t w = 0; w < state_.walls.size(); ++w) {
@@ -279,10 +318,7 @@ template <int D> void System<D>::step() {
   ++state_.step;
   if (std::sqrt(largest_drift_sq_) + wall_shift >= 0.5 * search_.skin_m) rebuild_neighbours();
   compute_forces();
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    p.velocity[i] += half * p.inverse_mass[i] * p.force[i];
-    p.angular_velocity[i] += half * p.inverse_inertia[i] * p.torque[i];
-  }
+  kick();
 }
 
 template <int D> void System<D>::run(std::uint64_t steps) {

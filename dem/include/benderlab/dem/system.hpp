@@ -91,6 +91,7 @@ private:
   void restore_history();
   void compute_forces();
   void kick_and_drift();
+  void kick();
   [[noreturn]] void report_instability(std::uint32_t sphere, const std::string& what) const;
 
   SceneState<D> state_;
@@ -106,6 +107,7 @@ private:
   double largest_drift_sq_ = 0.0;          // since the last rebuild, m^2
   std::vector<std::vector<Vec<D>>> thread_force_;   // per extra thread
   std::vector<std::vector<Spin<D>>> thread_torque_;
+  std::vector<std::vector<std::uint32_t>> thread_bonds_; // bond indices per thread
   std::uint64_t rebuilds_ = 0;
 };
 
