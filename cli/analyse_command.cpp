@@ -2,6 +2,7 @@
 // every travel-time method, one summary row per file, per-step statistics of repeated shots.
 // A file that fails is reported and the rest are analysed; the exit code says whether any failed.
 #include "analysis_report.hpp"
+#include "atomic_file.hpp"
 #include "cli_checks.hpp"
 #include "command.hpp"
 #include "processing_options.hpp"
@@ -17,7 +18,6 @@
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <map>
 #include <memory>
@@ -146,15 +146,9 @@ void print_text_row(const ShotOutcome& o) {
 }
 
 void write_table(const std::string& path, const std::vector<ShotOutcome>& outcomes) {
-  const auto partial = path + ".partial";
-  {
-    std::ofstream out(partial);
-    if (!out) throw std::runtime_error(path + ": cannot write the table");
-    out << summary_csv_header() << "\n";
-    for (const auto& o : outcomes) out << (o.error.empty() ? o.csv_row : summary_csv_error_row(o.name, o.error)) << "\n";
-    if (!out) throw std::runtime_error(path + ": writing the table failed");
-  }
-  std::filesystem::rename(partial, path);
+  std::string text = summary_csv_header() + "\n";
+  for (const auto& o : outcomes) text += (o.error.empty() ? o.csv_row : summary_csv_error_row(o.name, o.error)) + "\n";
+  write_file_atomically(path, text);
 }
 
 // Consecutive analysed shots of one folder (in natural file order) form a step of up to

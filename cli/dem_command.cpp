@@ -3,6 +3,7 @@
 // then plots that overlay every scene: elastic_energy.png (thesis Figures B2, B4) and, for
 // two-sphere scenes, force_overlap.png (B1, B3) with force_overlap_gap.png, the same before contact,
 // where the Coulombian ramp is visible next to forces of kn * overlap.
+#include "atomic_file.hpp"
 #include "command.hpp"
 #include "progress_bar.hpp"
 #include "xy_plot.hpp"
@@ -14,7 +15,6 @@
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <set>
@@ -59,16 +59,6 @@ experiments::DemRecording run_with_progress(const experiments::DemScene& scene, 
   experiments::DemRecording recording = experiments::record_dem_run(scene, progress);
   if (bar) bar->finish();
   return recording;
-}
-
-void write_text(const fs::path& path, const std::string& text) {
-  const fs::path partial = fs::path(path).concat(".partial");
-  {
-    std::ofstream out(partial, std::ios::binary);
-    out << text;
-    if (!out) throw std::runtime_error(path.string() + ": cannot write");
-  }
-  fs::rename(partial, path);
 }
 
 std::vector<fs::path> write_plots(const std::vector<SceneRun>& runs, const fs::path& dir) {
@@ -155,7 +145,7 @@ int run_dem(const DemArgs& a) {
   std::string text;
   for (const SceneRun& run : runs) {
     const fs::path csv = dir / (run.stem + ".csv");
-    write_text(csv, experiments::recording_csv(run.recording));
+    write_file_atomically(csv, experiments::recording_csv(run.recording));
     scenes.push_back(run_json(run, csv));
     text += run_text(run);
   }

@@ -4,6 +4,7 @@
 //   unsat calibrate ...        kn0 and the meniscus stress from G0 at saturation and at residual saturation
 //   unsat fit DATA.csv ...     retention parameters from measured water volumes
 #include "analysis_report.hpp"
+#include "atomic_file.hpp"
 #include "cli_checks.hpp"
 #include "command.hpp"
 #include "unsat_scene.hpp"
@@ -20,7 +21,6 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <memory>
 
@@ -53,16 +53,6 @@ json state_json(const models::HydraulicState& s) {
           {"degree_of_saturation", s.degree_of_saturation},
           {"intergranular_stress_pa", s.intergranular_stress_pa},
           {"g0_pa", s.g0_pa}};
-}
-
-void write_text(const std::string& path, const std::string& text) {
-  const auto partial = path + ".partial";
-  {
-    std::ofstream out(partial);
-    out << text;
-    if (!out) throw std::runtime_error(path + ": cannot write");
-  }
-  std::filesystem::rename(partial, path);
 }
 
 void emit(const UnsatArgs& a, const json& doc, const std::string& text) {
@@ -140,7 +130,7 @@ int run_predict(const UnsatArgs& a) {
       }
     measured_rows.push_back(std::move(row));
   }
-  if (!a.table.empty()) write_text(a.table, csv);
+  if (!a.table.empty()) write_file_atomically(a.table, csv);
   if (!a.plots.empty()) {
     std::filesystem::create_directories(a.plots);
     std::vector<XySeries> series{dry_lo, dry_hi, wet_lo, wet_hi, saw_dry, saw_wet, ohv_dry, ohv_wet};
@@ -204,7 +194,7 @@ int run_case(const UnsatArgs& a) {
     if (p.drying.g0_pa < previous) monotonic = false;
     previous = p.drying.g0_pa;
   }
-  if (!a.table.empty()) write_text(a.table, csv);
+  if (!a.table.empty()) write_file_atomically(a.table, csv);
   if (!a.plots.empty()) {
     std::filesystem::create_directories(a.plots);
     const std::filesystem::path dir(a.plots);

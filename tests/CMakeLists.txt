@@ -1,8 +1,9 @@
 find_package(Catch2 2 REQUIRED)
 include(Catch)
 
-# Catch2 v2 needs its main() compiled once; every test program reuses the object.
-add_library(benderlab_catch_main OBJECT catch_main.cpp)
+# Catch2 v2 needs its main() compiled once; every test program reuses the object, together with
+# the helpers all modules' tests share (scratch folders).
+add_library(benderlab_catch_main OBJECT catch_main.cpp scratch_folder.cpp)
 target_link_libraries(benderlab_catch_main PUBLIC Catch2::Catch2)
 
 # Sanitizer builds: leaks that third-party libraries keep until exit are not ours (the programs

@@ -2,8 +2,8 @@
 
 #include "benderlab/dem/rods.hpp"
 #include "benderlab/dem/snapshot.hpp"
+#include "scratch_folder.hpp"
 
-#include <unistd.h>
 
 #include <algorithm>
 #include <array>
@@ -24,22 +24,9 @@ constexpr double radius_m = 0.5e-6;
 constexpr double touch_overlap_m = 0.02e-6; // every initial contact, loads each by kn * 20 nm = 2e-5 N
 constexpr double rod_length_m = 6.0 * radius_m; // 5 spheres overlapping by R: end surface to end surface
 
-// A fresh folder under the system temp directory, removed with everything in it when the test ends.
-struct Scratch {
-  fs::path path;
-  explicit Scratch(const std::string& name)
-      : path(fs::temp_directory_path() / ("benderlab-snapshot-" + name + "-" + std::to_string(::getpid()))) {
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~Scratch() {
-    std::error_code ignored;
-    fs::remove_all(path, ignored);
-  }
-  Scratch(const Scratch&) = delete;
-  Scratch& operator=(const Scratch&) = delete;
-  std::size_t entries() const { return static_cast<std::size_t>(std::distance(fs::directory_iterator(path), {})); }
-};
+std::size_t entries(const ScratchFolder& folder) {
+  return static_cast<std::size_t>(std::distance(fs::directory_iterator(folder.path()), {}));
+}
 
 template <int D> Wall<D> plane(const std::string& name, const Vec<D>& normal, double offset_m) {
   Wall<D> wall;
@@ -272,66 +259,66 @@ template <int D> void check_continuation(int threads, const fs::path& file) {
 } // namespace
 
 TEST_CASE("a 2-D snapshot of loaded rods between walls reads back bit for bit", "[dem][snapshot]") {
-  const Scratch scratch("round-trip-2d");
-  check_round_trip<2>(scratch.path / "rows.h5");
-  CHECK(scratch.entries() == 1); // no temporary file left beside it
+  const ScratchFolder scratch("snapshot-round-trip-2d");
+  check_round_trip<2>(scratch / "rows.h5");
+  CHECK(entries(scratch) == 1); // no temporary file left beside it
 }
 
 TEST_CASE("a 3-D periodic snapshot reads back bit for bit", "[dem][snapshot]") {
-  const Scratch scratch("round-trip-3d");
-  check_round_trip<3>(scratch.path / "crossed.h5");
+  const ScratchFolder scratch("snapshot-round-trip-3d");
+  check_round_trip<3>(scratch / "crossed.h5");
 }
 
 TEST_CASE("a 2-D run continued from a snapshot repeats the uninterrupted run exactly", "[dem][snapshot]") {
-  const Scratch scratch("continue-2d");
+  const ScratchFolder scratch("snapshot-continue-2d");
   for (int threads : {1, 2}) {
     INFO("threads: " << threads);
-    check_continuation<2>(threads, scratch.path / ("rows-" + std::to_string(threads) + ".h5"));
+    check_continuation<2>(threads, scratch / ("rows-" + std::to_string(threads) + ".h5"));
   }
 }
 
 TEST_CASE("a 3-D periodic run continued from a snapshot repeats the uninterrupted run exactly", "[dem][snapshot]") {
-  const Scratch scratch("continue-3d");
+  const ScratchFolder scratch("snapshot-continue-3d");
   for (int threads : {1, 2}) {
     INFO("threads: " << threads);
-    check_continuation<3>(threads, scratch.path / ("crossed-" + std::to_string(threads) + ".h5"));
+    check_continuation<3>(threads, scratch / ("crossed-" + std::to_string(threads) + ".h5"));
   }
 }
 
 TEST_CASE("a snapshot that cannot be written throws and leaves no file", "[dem][snapshot]") {
-  const Scratch scratch("unwritable");
+  const ScratchFolder scratch("snapshot-unwritable");
   const System<2> system(squeezed_rows_2d(), {});
-  std::ofstream(scratch.path / "plain-file") << "a file, not a folder\n";
-  const fs::path missing_folder = scratch.path / "missing" / "snap.h5";
-  const fs::path under_a_file = scratch.path / "plain-file" / "snap.h5";
+  std::ofstream(scratch / "plain-file") << "a file, not a folder\n";
+  const fs::path missing_folder = scratch / "missing" / "snap.h5";
+  const fs::path under_a_file = scratch / "plain-file" / "snap.h5";
   for (const fs::path& file : {missing_folder, under_a_file}) {
     REQUIRE_THROWS_WITH(write_snapshot(file, system, {}),
                         Catch::Contains("cannot write snapshot '" + file.string() + "'") &&
                             Catch::Contains("cannot create the HDF5 file"));
   }
   // The temporary file is complete here and only the rename fails: it must be removed.
-  fs::create_directories(scratch.path / "a-folder" / "inside");
-  REQUIRE_THROWS_WITH(write_snapshot(scratch.path / "a-folder", system, {}), Catch::Contains("cannot rename"));
-  CHECK(scratch.entries() == 2); // plain-file and a-folder
+  fs::create_directories(scratch / "a-folder" / "inside");
+  REQUIRE_THROWS_WITH(write_snapshot(scratch / "a-folder", system, {}), Catch::Contains("cannot rename"));
+  CHECK(entries(scratch) == 2); // plain-file and a-folder
 }
 
 TEST_CASE("reading a file that is not a snapshot names the file and the reason", "[dem][snapshot]") {
-  const Scratch scratch("not-a-snapshot");
-  const fs::path text = scratch.path / "notes.h5";
+  const ScratchFolder scratch("snapshot-not-a-snapshot");
+  const fs::path text = scratch / "notes.h5";
   std::ofstream(text) << "time,voltage\n0,1\n";
   CHECK_THROWS_WITH(read_snapshot<2>(text),
                     Catch::Contains("'" + text.string() + "'") && Catch::Contains("not an HDF5 file"));
-  CHECK_THROWS_WITH(snapshot_dimension(scratch.path / "absent.h5"), Catch::Contains("does not exist"));
+  CHECK_THROWS_WITH(snapshot_dimension(scratch / "absent.h5"), Catch::Contains("does not exist"));
 
-  const fs::path cut = scratch.path / "cut.h5";
+  const fs::path cut = scratch / "cut.h5";
   write_snapshot(cut, System<2>(squeezed_rows_2d(), {}), {});
   fs::resize_file(cut, fs::file_size(cut) / 2);
   CHECK_THROWS_WITH(read_snapshot<2>(cut), Catch::Contains("cannot read snapshot '" + cut.string() + "'"));
 }
 
 TEST_CASE("a 2-D snapshot read as 3-D is refused with both dimensions", "[dem][snapshot]") {
-  const Scratch scratch("wrong-dimension");
-  const fs::path file = scratch.path / "rows.h5";
+  const ScratchFolder scratch("snapshot-wrong-dimension");
+  const fs::path file = scratch / "rows.h5";
   write_snapshot(file, System<2>(squeezed_rows_2d(), {}), {});
   CHECK(snapshot_dimension(file) == 2);
   CHECK_THROWS_WITH(read_snapshot<3>(file), Catch::Contains("'" + file.string() + "'") &&
