@@ -4,7 +4,6 @@
 #include "benderlab/dem/snapshot.hpp"
 #include "scratch_folder.hpp"
 
-
 #include <algorithm>
 #include <array>
 #include <bit>
