@@ -93,6 +93,17 @@ System<D>::System(SceneState<D> state, SystemSettings settings)
   state_.forces_current = true;
 }
 
+template <int D> void System<D>::set_background_damping(double kg_s) {
+  InteractionParameters changed = state_.parameters;
+  changed.background_damping_kg_s = kg_s;
+  validate(changed, !state_.walls.empty());
+  // The drag enters the stability limit: the current step must stay below it.
+  choose_time_step(state_.particles,
+                   {&changed, sphere_features_, wall_features_, !state_.walls.empty(), !state_.bonds.empty()},
+                   time_step_.time_step_s, settings_.time_step_fraction);
+  state_.parameters = changed;
+}
+
 template <int D> void System<D>::validate_scene() const {
   const SceneState<D>& s = state_;
   require_sizes(s.particles);

@@ -1,5 +1,6 @@
 #include <catch2/catch.hpp>
 
+#include "benderlab/dem/measurements.hpp"
 #include "dem/dem_scenes.hpp"
 
 #include <cmath>
@@ -72,4 +73,20 @@ TEST_CASE("background damping slows a free sphere as exp(-Gamma t / m)", "[dem][
   // (Gamma dt / m)(Gamma t / m) / 2 = 1.4e-4 here.
   CHECK(system.particles().velocity[0].x() == Approx(expected).epsilon(3e-4));
   CHECK(expected < 0.6); // the run saw real decay
+}
+
+TEST_CASE("the stress on a wall is its normal force over the loaded area", "[dem][walls]") {
+  const double overlap = 2e-9;
+  const System<2> system(sphere_on_floor(overlap), {});
+  // kn delta = 2e-6 N over 10 um x 1 um.
+  CHECK(wall_normal_stress(system, 0, 10e-6, 1e-6) == Approx(1e3 * overlap / 1e-11).epsilon(1e-12));
+  CHECK_THROWS_AS(wall_normal_stress(system, 0, 0.0, 1e-6), std::invalid_argument);
+}
+
+TEST_CASE("a stage can change the background damping between runs", "[dem][damping]") {
+  System<2> system(sphere_on_floor(-1e-6), {});
+  system.set_background_damping(3.16e-10);
+  CHECK(system.parameters().background_damping_kg_s == 3.16e-10);
+  CHECK_THROWS_WITH(system.set_background_damping(-1.0), Catch::Contains("background damping"));
+  CHECK(system.parameters().background_damping_kg_s == 3.16e-10);
 }

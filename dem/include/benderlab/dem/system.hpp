@@ -65,6 +65,7 @@ public:
   // The full state including contact history, as a snapshot stores it.
   SceneState<D> state() const;
   const Box<D>& box() const { return state_.box; }
+  const InteractionParameters& parameters() const { return state_.parameters; }
   const Particles<D>& particles() const { return state_.particles; }
   const std::vector<Wall<D>>& walls() const { return state_.walls; }
   Wall<D>& wall(std::size_t index) { return state_.walls.at(index); }
@@ -84,6 +85,10 @@ public:
 
   // Moves sphere velocities (e.g. to start a collision); the next step uses them.
   Particles<D>& mutable_particles() { return state_.particles; }
+  // Stages change the drag between them (Table 3.1: 3.16e-9 kg/s to relax, 3.16e-10 to compress).
+  // Throws std::invalid_argument for a negative or non-finite value, or one that makes the step
+  // unstable.
+  void set_background_damping(double kg_s);
 
 private:
   void validate_scene() const;
