@@ -12,6 +12,7 @@
 //             exactly like the tangential one.
 // Extra normal forces (the Coulombian term, the bond pull) add to f_n but never to the caps: as in
 // MercuryDPM, attraction does not raise the friction limit.
+#include "benderlab/dem/contact_features.hpp"
 #include "benderlab/dem/geometry.hpp"
 #include "benderlab/dem/interaction_parameters.hpp"
 
@@ -85,6 +86,20 @@ inline ContactResponse<D> contact_response(const ContactPoint<D>& c, const Conta
     r.torque_on_j += moment;
   }
   return r;
+}
+
+// The same law with its parts chosen at run time, for bonds, walls and measurements, which are a
+// small share of the work. A spring pointer may be null when its part is off.
+template <int D>
+inline ContactResponse<D> contact_response_for(const ContactFeatures& f, const ContactPoint<D>& c,
+                                               const ContactParameters& p, double extra_normal_force_n, double dt,
+                                               Vec<D>* tangential_spring, Vec<D>* rolling_spring) {
+  if (f.tangential) {
+    return f.rolling ? contact_response<D, true, true>(c, p, extra_normal_force_n, dt, tangential_spring, rolling_spring)
+                     : contact_response<D, true, false>(c, p, extra_normal_force_n, dt, tangential_spring, rolling_spring);
+  }
+  return f.rolling ? contact_response<D, false, true>(c, p, extra_normal_force_n, dt, tangential_spring, rolling_spring)
+                   : contact_response<D, false, false>(c, p, extra_normal_force_n, dt, tangential_spring, rolling_spring);
 }
 
 // The Coulombian ramp (eq. 3.4): magnitude kCoul * clamp(delta + delta*, 0, delta*), signed by the

@@ -84,24 +84,9 @@ template <int D, bool Periodic> PairKernel<D> with_tangential(const ContactFeatu
   return f.tangential ? with_rolling<D, Periodic, true>(f) : with_rolling<D, Periodic, false>(f);
 }
 
-template <int D, bool Tangential, bool Rolling>
-ContactResponse<D> respond(const ContactPoint<D>& c, const ContactParameters& p, double extra, double dt,
-                           std::vector<Vec<D>>& tangential, std::vector<Vec<D>>& rolling, std::size_t k) {
-  return contact_response<D, Tangential, Rolling>(c, p, extra, dt, Tangential ? &tangential[k] : nullptr,
-                                                  Rolling ? &rolling[k] : nullptr);
-}
-
-// Bonds and walls are a small share of the work: one runtime choice of the law per contact.
-template <int D>
-ContactResponse<D> respond(const ContactFeatures& f, const ContactPoint<D>& c, const ContactParameters& p,
-                           double extra, double dt, std::vector<Vec<D>>& tangential,
-                           std::vector<Vec<D>>& rolling, std::size_t k) {
-  if (f.tangential) {
-    return f.rolling ? respond<D, true, true>(c, p, extra, dt, tangential, rolling, k)
-                     : respond<D, true, false>(c, p, extra, dt, tangential, rolling, k);
-  }
-  return f.rolling ? respond<D, false, true>(c, p, extra, dt, tangential, rolling, k)
-                   : respond<D, false, false>(c, p, extra, dt, tangential, rolling, k);
+// A history spring of contact k, or none when the law does not use it.
+template <int D> Vec<D>* spring_of(std::vector<Vec<D>>& springs, std::size_t k) {
+  return springs.empty() ? nullptr : &springs[k];
 }
 
 } // namespace
@@ -128,7 +113,8 @@ std::optional<std::size_t> add_bond_forces(const Box<D>& box, const Particles<D>
     const ContactPoint<D> c = sphere_contact_point<D>(d, distance, p.radius[i], p.radius[j], p.velocity[i],
                                                       p.velocity[j], p.angular_velocity[i],
                                                       p.angular_velocity[j]);
-    const ContactResponse<D> r = respond(features, c, contact, pull, dt_s, tangential, rolling, b);
+    const ContactResponse<D> r =
+        contact_response_for(features, c, contact, pull, dt_s, spring_of(tangential, b), spring_of(rolling, b));
     sink.force[i] += r.force_on_i;
     sink.force[j] -= r.force_on_i;
     sink.torque[i] += r.torque_on_i;
@@ -156,8 +142,9 @@ void add_wall_forces(const Particles<D>& p, const ContactParameters& contact,
       }
       const ContactPoint<D> c =
           wall_contact_point<D>(wall.normal, gap, p.radius[i], p.velocity[i], p.angular_velocity[i], wall_speed);
-      const ContactResponse<D> r =
-          respond(features, c, contact, 0.0, dt_s, near.tangential_spring_m, near.rolling_spring_m, k);
+      const ContactResponse<D> r = contact_response_for(features, c, contact, 0.0, dt_s,
+                                                        spring_of(near.tangential_spring_m, k),
+                                                        spring_of(near.rolling_spring_m, k));
       sink.force[i] += r.force_on_i;
       sink.torque[i] += r.torque_on_i;
       wall.force_n -= r.force_on_i;

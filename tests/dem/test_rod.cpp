@@ -34,10 +34,10 @@ TEST_CASE("a rod of 19 bonded spheres is 20 R long and rests at the bond overlap
   System<2> system(spinning_rod(0.0, Vec<2>::Zero()), {});
   const auto& p = system.particles();
   REQUIRE(p.size() == 19);
-  REQUIRE(system.state().bonds.size() == 18);
+  REQUIRE(system.bonds().size() == 18);
   CHECK((p.position[18] - p.position[0]).norm() + 2.0 * p.radius[0] == Approx(20.0 * 0.5e-6).epsilon(1e-12));
   system.run(5000);
-  for (const Bond& b : system.state().bonds) CHECK(bond_overlap(p, b) == Approx(0.5e-6).epsilon(1e-9));
+  for (const Bond& b : system.bonds()) CHECK(bond_overlap(p, b) == Approx(0.5e-6).epsilon(1e-9));
   CHECK(system.energies().total_j() == Approx(0.0).margin(1e-30));
   // The charged ends do not act on their own rod.
   CHECK(system.sphere_features().charges);

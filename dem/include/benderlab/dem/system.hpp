@@ -68,6 +68,9 @@ public:
   const InteractionParameters& parameters() const { return state_.parameters; }
   const Particles<D>& particles() const { return state_.particles; }
   const std::vector<Wall<D>>& walls() const { return state_.walls; }
+  const std::vector<Bond>& bonds() const { return state_.bonds; }
+  const std::vector<Vec<D>>& bond_tangential_springs() const { return state_.bond_tangential_spring_m; }
+  const std::vector<Vec<D>>& bond_rolling_springs() const { return state_.bond_rolling_spring_m; }
   Wall<D>& wall(std::size_t index) { return state_.walls.at(index); }
   double time_s() const { return state_.time_s; }
   std::uint64_t step_count() const { return state_.step; }

@@ -1,0 +1,72 @@
+// Contact counts by kind (thesis 3.5: mechanical contacts, long-range interactions, edge-to-face
+// contacts), from the System's neighbour list, which holds every pair within the interaction range.
+#include "benderlab/dem/measurements.hpp"
+
+#include <algorithm>
+#include <cstdint>
+#include <utility>
+#include <vector>
+
+namespace benderlab::dem {
+namespace {
+
+// A rod number for every sphere: its rod, or a number of its own after all rods.
+template <int D> std::vector<std::int64_t> rod_numbers(const Particles<D>& p, std::size_t& rods) {
+  std::int64_t next = 0;
+  for (std::int32_t rod : p.rod) next = std::max<std::int64_t>(next, std::int64_t{rod} + 1);
+  std::vector<std::int64_t> number(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i) number[i] = p.rod[i] == no_rod ? next++ : p.rod[i];
+  std::vector<std::int64_t> distinct = number;
+  std::sort(distinct.begin(), distinct.end());
+  rods = static_cast<std::size_t>(std::unique(distinct.begin(), distinct.end()) - distinct.begin());
+  return number;
+}
+
+std::size_t count_distinct(std::vector<std::pair<std::int64_t, std::int64_t>>& pairs) {
+  std::sort(pairs.begin(), pairs.end());
+  return static_cast<std::size_t>(std::unique(pairs.begin(), pairs.end()) - pairs.begin());
+}
+
+} // namespace
+
+template <int D> Coordination coordination(const System<D>& system) {
+  const Particles<D>& p = system.particles();
+  const NeighbourList<D>& list = system.neighbours();
+  const double range = system.sphere_features().charges ? system.parameters().coulomb.range_m : 0.0;
+  Coordination c;
+  const std::vector<std::int64_t> rod = rod_numbers(p, c.rods);
+  std::vector<std::pair<std::int64_t, std::int64_t>> touching_rods;
+  std::vector<std::pair<std::int64_t, std::int64_t>> interacting_rods; // mechanically or at long range
+  for (std::uint32_t i = 0; i < p.size(); ++i) {
+    for (std::uint32_t k = list.first[i]; k < list.first[i + 1]; ++k) {
+      const std::uint32_t j = list.partner[k];
+      const double distance = minimum_image(system.box(), Vec<D>(p.position[i] - p.position[j])).norm();
+      const double overlap = p.radius[i] + p.radius[j] - distance;
+      const int charges = p.charge[i] * p.charge[j];
+      const bool mechanical = overlap > 0.0;
+      const bool long_range = !mechanical && charges != 0 && overlap > -range;
+      if (!mechanical && !long_range) continue;
+      const std::pair<std::int64_t, std::int64_t> rod_pair{std::min(rod[i], rod[j]), std::max(rod[i], rod[j])};
+      interacting_rods.push_back(rod_pair);
+      const bool edge_to_face = charges == -1; // charges are -1, 0 or +1: one +1 and one -1
+      if (mechanical) {
+        ++c.mechanical_contacts;
+        c.edge_to_face_contacts += edge_to_face ? 1 : 0;
+        touching_rods.push_back(rod_pair);
+      } else {
+        ++c.long_range_interactions;
+        c.edge_to_face_interactions += edge_to_face ? 1 : 0;
+      }
+    }
+  }
+  c.rod_mechanical_contacts = count_distinct(touching_rods);
+  c.rod_long_range_interactions = count_distinct(interacting_rods) - c.rod_mechanical_contacts;
+  c.mechanical_per_rod = 2.0 * static_cast<double>(c.rod_mechanical_contacts) / static_cast<double>(c.rods);
+  c.long_range_per_rod = 2.0 * static_cast<double>(c.rod_long_range_interactions) / static_cast<double>(c.rods);
+  return c;
+}
+
+template Coordination coordination(const System<2>&);
+template Coordination coordination(const System<3>&);
+
+} // namespace benderlab::dem
