@@ -2,9 +2,11 @@
 
 #include "benderlab/version.hpp"
 #include "hdf5_fields.hpp"
+#include "xdmf.hpp"
 
 #include <unistd.h>
 
+#include <fstream>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
@@ -176,6 +178,18 @@ template <int D> void check_indices(const SceneState<D>& s) {
   require_indices_below(s.wall_history, &WallHistory<D>::sphere, n, "/wall_history/sphere", "sphere");
 }
 
+// The viewer's index of the snapshot, `<file>.xdmf`, written whole or not at all like the snapshot.
+template <int D> void write_xdmf_beside(const std::filesystem::path& file, const SceneState<D>& state) {
+  const std::filesystem::path xdmf = std::filesystem::path(file).concat(".xdmf");
+  const std::filesystem::path partial = std::filesystem::path(xdmf).concat(".partial");
+  {
+    std::ofstream out(partial, std::ios::binary);
+    out << snapshot_xdmf(file.filename().string(), D, state.particles.size(), state.time_s);
+    if (!out) throw std::runtime_error("cannot write '" + xdmf.string() + "'");
+  }
+  std::filesystem::rename(partial, xdmf);
+}
+
 } // namespace
 
 template <int D>
@@ -197,6 +211,7 @@ void write_snapshot(const std::filesystem::path& file, const System<D>& system, 
     std::error_code error;
     std::filesystem::rename(temporary, file, error);
     if (error) throw std::runtime_error("cannot rename '" + temporary.string() + "' to it: " + error.message());
+    write_xdmf_beside(file, state);
   } catch (const std::exception& e) {
     // The HDF5 file was closed when its handle went out of scope, so the name can go.
     std::error_code ignored;

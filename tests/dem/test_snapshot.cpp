@@ -10,6 +10,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -260,7 +261,7 @@ template <int D> void check_continuation(int threads, const fs::path& file) {
 TEST_CASE("a 2-D snapshot of loaded rods between walls reads back bit for bit", "[dem][snapshot]") {
   const ScratchFolder scratch("snapshot-round-trip-2d");
   check_round_trip<2>(scratch / "rows.h5");
-  CHECK(entries(scratch) == 1); // no temporary file left beside it
+  CHECK(entries(scratch) == 2); // the snapshot and its XDMF index, no temporary file
 }
 
 TEST_CASE("a 3-D periodic snapshot reads back bit for bit", "[dem][snapshot]") {
@@ -323,4 +324,20 @@ TEST_CASE("a 2-D snapshot read as 3-D is refused with both dimensions", "[dem][s
   CHECK_THROWS_WITH(read_snapshot<3>(file), Catch::Contains("'" + file.string() + "'") &&
                                                 Catch::Contains("attribute 'dimension'") &&
                                                 Catch::Contains("2-D run, read as 3-D"));
+}
+
+TEST_CASE("a snapshot comes with an XDMF index that points at its datasets", "[snapshot]") {
+  const ScratchFolder scratch("snapshot-xdmf");
+  const System<2> system(squeezed_rows_2d(), {});
+  write_snapshot(scratch / "rows.h5", system, {});
+  std::ifstream in(scratch / "rows.h5.xdmf");
+  REQUIRE(in);
+  std::ostringstream text;
+  text << in.rdbuf();
+  const std::string xdmf = text.str();
+  const std::string n = std::to_string(system.particles().size());
+  CHECK_THAT(xdmf, Catch::Contains("NumberOfElements=\"" + n + "\"") && Catch::Contains("GeometryType=\"XY\"") &&
+                       Catch::Contains("Dimensions=\"" + n + " 2\"") &&
+                       Catch::Contains("rows.h5:/particles/position") && Catch::Contains("rows.h5:/particles/radius"));
+  CHECK(entries(scratch) == 2); // the snapshot and its index, no partial files
 }
