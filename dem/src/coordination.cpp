@@ -29,34 +29,46 @@ std::size_t count_distinct(std::vector<std::pair<std::int64_t, std::int64_t>>& p
 
 } // namespace
 
-template <int D> Coordination coordination(const System<D>& system) {
+template <int D> std::vector<Interaction<D>> interactions(const System<D>& system) {
   const Particles<D>& p = system.particles();
   const NeighbourList<D>& list = system.neighbours();
   const double range = system.sphere_features().charges ? system.parameters().coulomb.range_m : 0.0;
+  std::vector<Interaction<D>> found;
+  for (std::uint32_t i = 0; i < p.size(); ++i) {
+    for (std::uint32_t k = list.first[i]; k < list.first[i + 1]; ++k) {
+      const std::uint32_t j = list.partner[k];
+      const Vec<D> separation = minimum_image(system.box(), Vec<D>(p.position[i] - p.position[j]));
+      const double distance = separation.norm();
+      const double overlap = p.radius[i] + p.radius[j] - distance;
+      const int charges = p.charge[i] * p.charge[j];
+      const bool mechanical = overlap > 0.0;
+      if (!mechanical && !(charges != 0 && overlap > -range)) continue;
+      const Vec<D> point = p.position[j] + (p.radius[j] - 0.5 * overlap) / distance * separation;
+      // Charges are -1, 0 or +1: a product of -1 is one +1 and one -1 sphere.
+      found.push_back({i, j, mechanical ? InteractionKind::mechanical : InteractionKind::long_range, charges == -1,
+                       point});
+    }
+  }
+  return found;
+}
+
+template <int D> Coordination coordination(const System<D>& system) {
+  const Particles<D>& p = system.particles();
   Coordination c;
   const std::vector<std::int64_t> rod = rod_numbers(p, c.rods);
   std::vector<std::pair<std::int64_t, std::int64_t>> touching_rods;
   std::vector<std::pair<std::int64_t, std::int64_t>> interacting_rods; // mechanically or at long range
-  for (std::uint32_t i = 0; i < p.size(); ++i) {
-    for (std::uint32_t k = list.first[i]; k < list.first[i + 1]; ++k) {
-      const std::uint32_t j = list.partner[k];
-      const double distance = minimum_image(system.box(), Vec<D>(p.position[i] - p.position[j])).norm();
-      const double overlap = p.radius[i] + p.radius[j] - distance;
-      const int charges = p.charge[i] * p.charge[j];
-      const bool mechanical = overlap > 0.0;
-      const bool long_range = !mechanical && charges != 0 && overlap > -range;
-      if (!mechanical && !long_range) continue;
-      const std::pair<std::int64_t, std::int64_t> rod_pair{std::min(rod[i], rod[j]), std::max(rod[i], rod[j])};
-      interacting_rods.push_back(rod_pair);
-      const bool edge_to_face = charges == -1; // charges are -1, 0 or +1: one +1 and one -1
-      if (mechanical) {
-        ++c.mechanical_contacts;
-        c.edge_to_face_contacts += edge_to_face ? 1 : 0;
-        touching_rods.push_back(rod_pair);
-      } else {
-        ++c.long_range_interactions;
-        c.edge_to_face_interactions += edge_to_face ? 1 : 0;
-      }
+  for (const Interaction<D>& x : interactions(system)) {
+    const std::pair<std::int64_t, std::int64_t> rod_pair{std::min(rod[x.first], rod[x.second]),
+                                                         std::max(rod[x.first], rod[x.second])};
+    interacting_rods.push_back(rod_pair);
+    if (x.kind == InteractionKind::mechanical) {
+      ++c.mechanical_contacts;
+      c.edge_to_face_contacts += x.edge_to_face ? 1 : 0;
+      touching_rods.push_back(rod_pair);
+    } else {
+      ++c.long_range_interactions;
+      c.edge_to_face_interactions += x.edge_to_face ? 1 : 0;
     }
   }
   c.rod_mechanical_contacts = count_distinct(touching_rods);
@@ -66,6 +78,8 @@ template <int D> Coordination coordination(const System<D>& system) {
   return c;
 }
 
+template std::vector<Interaction<2>> interactions(const System<2>&);
+template std::vector<Interaction<3>> interactions(const System<3>&);
 template Coordination coordination(const System<2>&);
 template Coordination coordination(const System<3>&);
 

@@ -87,3 +87,26 @@ TEST_CASE("spheres without a rod count as rods of one", "[dem][measurements][coo
   CHECK(c.rod_mechanical_contacts == 1);
   CHECK(c.mechanical_per_rod == Approx(2.0 / 3.0).epsilon(1e-15));
 }
+
+TEST_CASE("interactions are placed in the middle of the overlap or of the gap", "[dem][measurements][coordination]") {
+  SceneState<2> s;
+  s.parameters = thesis_table_3_1(0.5, 0.0);
+  const double r = 0.5e-6;
+  // Spheres 0-1 overlap by 0.2 R around x = 0; sphere 2 sits 0.4 R beyond sphere 1 (inside delta* = R).
+  for (auto [x, q] : {std::pair{-0.9 * r, -1}, std::pair{0.9 * r, 1}, std::pair{0.9 * r + 2.4 * r, -1}}) {
+    SphereSpec<2> sphere;
+    sphere.position_m = Vec<2>(x, 0.0);
+    sphere.radius_m = r;
+    sphere.density_kg_m3 = 2605.0;
+    sphere.charge = static_cast<std::int8_t>(q);
+    s.particles.add(sphere);
+  }
+  const System<2> system(s, {});
+  const auto found = interactions(system);
+  REQUIRE(found.size() == 2);
+  CHECK(found[0].kind == InteractionKind::mechanical);
+  CHECK(found[0].edge_to_face);
+  CHECK(found[0].point_m.x() == Approx(0.0).margin(1e-18));
+  CHECK(found[1].kind == InteractionKind::long_range);
+  CHECK(found[1].point_m.x() == Approx(0.9 * r + 1.2 * r).epsilon(1e-12));
+}

@@ -27,6 +27,19 @@ double solid_area_m2(const Particles<2>& particles);
 // Throws std::invalid_argument with the numbers when the region is not larger than the solid.
 double void_ratio(const Particles<2>& particles, double region_area_m2);
 
+// One interaction between spheres of different rods: a mechanical contact (overlap > 0) or a
+// long-range electro-chemical one (charged pair, -delta* < overlap <= 0). `point` is the middle of
+// the overlap or of the gap; edge-to-face means one sphere is +1 and the other -1.
+enum class InteractionKind { mechanical, long_range };
+template <int D> struct Interaction {
+  std::uint32_t first;
+  std::uint32_t second;
+  InteractionKind kind;
+  bool edge_to_face;
+  Vec<D> point_m;
+};
+template <int D> std::vector<Interaction<D>> interactions(const System<D>& system);
+
 // Interactions between spheres of different rods (a sphere without a rod is a rod of one);
 // bonds and walls are not counted.
 struct Coordination {
