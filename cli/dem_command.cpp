@@ -5,6 +5,7 @@
 // where the Coulombian ramp is visible next to forces of kn * overlap.
 #include "atomic_file.hpp"
 #include "command.hpp"
+#include "configuration_plot.hpp"
 #include "progress_bar.hpp"
 #include "xy_plot.hpp"
 
@@ -149,8 +150,18 @@ int run_dem(const DemArgs& a) {
     scenes.push_back(run_json(run, csv));
     text += run_text(run);
   }
+  std::vector<fs::path> pngs = write_plots(runs, dir);
+  for (const SceneRun& run : runs) {
+    // Pseudo-2-D scenes also get a picture of their last state.
+    if (const auto* state = std::get_if<dem::SceneState<2>>(&run.recording.final_state);
+        state && run.scene.run.dimension == 2) {
+      const dem::System<2> last(*state, run.scene.run.system);
+      pngs.push_back(dir / (run.stem + "_configuration.png"));
+      write_configuration_plot(last, run.scene.title + " at the end of the run", pngs.back());
+    }
+  }
   json plots = json::array();
-  for (const fs::path& png : write_plots(runs, dir)) {
+  for (const fs::path& png : pngs) {
     plots.push_back(png.string());
     text += "wrote " + png.string() + "\n";
   }

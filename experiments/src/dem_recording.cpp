@@ -81,6 +81,7 @@ template <int D> DemRecording record(const DemScene& scene, const dem::SceneStat
   } catch (const dem::InstabilityError& e) {
     throw std::runtime_error(scene.file.string() + ": " + e.what());
   }
+  rec.final_state = system.state();
   return rec;
 }
 

@@ -151,3 +151,20 @@ TEST_CASE("dem usage errors exit 2", "[cli][dem]") {
   CHECK(twice.err.find("no_charge") != std::string::npos);
   CHECK_FALSE(std::filesystem::exists(dir / "out"));
 }
+
+// The thesis' acidic edge-to-face arrangement: the positive end of a standing rod is drawn onto the
+// negative face of a lying one, so the run must end with a mechanical contact between them.
+TEST_CASE("dem draws the last state of a pseudo-2-D rod scene", "[cli][dem]") {
+  const ScratchFolder scratch("dem-rods");
+  const std::string scene = std::string(BENDERLAB_SOURCE_DIR) + "/experiments/rods/edge_to_face_ph4.toml";
+  const CliResult r = run_cli("dem " + in_quotes(scene) + " --output " + in_quotes(scratch.path()) + " --json");
+  REQUIRE(r.exit_code == 0);
+  const auto doc = nlohmann::json::parse(r.out);
+  const std::filesystem::path png = scratch / "edge_to_face_ph4_configuration.png";
+  CHECK(std::find(doc["plots"].begin(), doc["plots"].end(), png.string()) != doc["plots"].end());
+  CHECK(std::filesystem::file_size(png) > 10000);
+  const Csv csv = read_csv(scratch / "edge_to_face_ph4.csv");
+  // Attraction turns into contact: elastic energy falls below zero (Coulombian potential) first.
+  CHECK(csv.column.at("coulomb_j").back() < 0.0);
+  CHECK(csv.column.at("normal_elastic_j").back() > 0.0);
+}

@@ -38,6 +38,7 @@ struct DemRecording {
   std::optional<double> contact_start_s;
   std::optional<double> contact_end_s;
   double largest_overlap_m = std::numeric_limits<double>::quiet_NaN(); // over every step
+  DemState final_state; // the whole state after the last step (with contact history)
 };
 
 using RunProgress = std::function<void(std::uint64_t steps_done, std::uint64_t steps_total)>;
