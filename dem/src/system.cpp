@@ -276,18 +276,25 @@ template <int D> void System<D>::kick_and_drift() {
   const auto n = static_cast<std::int64_t>(p.size());
   double largest = largest_drift_sq_;
   std::int64_t first_bad = n;
-  const int threads = settings_.threads;
-#pragma omp parallel for num_threads(threads) if (threads > 1) schedule(static) \
-    reduction(max : largest) reduction(min : first_bad)
-  for (std::int64_t k = 0; k < n; ++k) {
+  // One sphere's kick and drift; returns its squared drift since the last rebuild. `bad` is passed
+  // in, not captured, so that inside the parallel loop it is the thread's reduction copy.
+  const auto advance = [&](std::int64_t k, std::int64_t& bad) {
     const auto i = static_cast<std::size_t>(k);
     p.velocity[i] += half * p.inverse_mass[i] * p.force[i];
     p.angular_velocity[i] += half * p.inverse_inertia[i] * p.torque[i];
     const Vec<D> move = dt * p.velocity[i];
-    if (!(move.squaredNorm() <= step_limit_sq)) first_bad = std::min(first_bad, k);
+    if (!(move.squaredNorm() <= step_limit_sq)) bad = std::min(bad, k);
     p.position[i] += move;
     wrap_into_box(state_.box, p.position[i]);
-    largest = std::max(largest, image(Vec<D>(p.position[i] - reference_position_[i])).squaredNorm());
+    return image(Vec<D>(p.position[i] - reference_position_[i])).squaredNorm();
+  };
+  // Small scenes step in well under a microsecond: one thread skips OpenMP altogether.
+  const int threads = settings_.threads;
+  if (threads == 1) {
+    for (std::int64_t k = 0; k < n; ++k) largest = std::max(largest, advance(k, first_bad));
+  } else {
+#pragma omp parallel for num_threads(threads) schedule(static) reduction(max : largest) reduction(min : first_bad)
+    for (std::int64_t k = 0; k < n; ++k) largest = std::max(largest, advance(k, first_bad));
   }
   if (first_bad < n) {
     const auto i = static_cast<std::uint32_t>(first_bad);
@@ -308,12 +315,17 @@ template <int D> void System<D>::kick() {
   Particles<D>& p = state_.particles;
   const double half = 0.5 * time_step_.time_step_s;
   const auto n = static_cast<std::int64_t>(p.size());
-  const int threads = settings_.threads;
-#pragma omp parallel for num_threads(threads) if (threads > 1) schedule(static)
-  for (std::int64_t k = 0; k < n; ++k) {
+  const auto kick_one = [&](std::int64_t k) {
     const auto i = static_cast<std::size_t>(k);
     p.velocity[i] += half * p.inverse_mass[i] * p.force[i];
     p.angular_velocity[i] += half * p.inverse_inertia[i] * p.torque[i];
+  };
+  const int threads = settings_.threads;
+  if (threads == 1) {
+    for (std::int64_t k = 0; k < n; ++k) kick_one(k);
+  } else {
+#pragma omp parallel for num_threads(threads) schedule(static)
+    for (std::int64_t k = 0; k < n; ++k) kick_one(k);
   }
 }
 

@@ -34,16 +34,21 @@ TEST_CASE("the stiffest interaction sets the step: rotation beats a soft normal 
 }
 
 TEST_CASE("a non-finite state stops the run naming the step and the sphere", "[dem][stability]") {
-  System<2> system(walled_gas(table_3_1_normal_only(), 4, 1.0, false), {});
-  system.run(10);
-  system.mutable_particles().velocity[5].x() = std::numeric_limits<double>::quiet_NaN();
-  try {
-    system.step();
-    FAIL("a NaN velocity went unnoticed");
-  } catch (const InstabilityError& e) {
-    CHECK(e.sphere() == 5);
-    CHECK(e.step() == 10);
-    CHECK_THAT(std::string(e.what()), Catch::Contains("sphere 5") && Catch::Contains("non-finite"));
+  for (int threads : {1, 2}) {
+    SystemSettings settings;
+    settings.threads = threads;
+    System<2> system(walled_gas(table_3_1_normal_only(), 4, 1.0, false), settings);
+    system.run(10);
+    system.mutable_particles().velocity[5].x() = std::numeric_limits<double>::quiet_NaN();
+    system.mutable_particles().velocity[9].y() = std::numeric_limits<double>::quiet_NaN();
+    try {
+      system.step();
+      FAIL("a NaN velocity went unnoticed");
+    } catch (const InstabilityError& e) {
+      CHECK(e.sphere() == 5); // the lowest index, whichever thread saw it
+      CHECK(e.step() == 10);
+      CHECK_THAT(std::string(e.what()), Catch::Contains("sphere 5") && Catch::Contains("non-finite"));
+    }
   }
 }
 

@@ -1,0 +1,66 @@
+#pragma once
+// The thesis' pseudo-2-D clay specimen (3.4.1): straight rods with their long axis along x, placed
+// at random in a square box [0, L] x [0, L] of the x-z plane with four solid walls, L chosen so
+// the void ratio is the "gas" one (e = 20 by default).
+//
+// Choices (docs/specimen-preparation.md):
+// - Placement is rejection sampling of rod centres, uniform over the positions that keep the rod
+//   inside the walls; a candidate is refused when any of its spheres comes within `gap_m` (surface
+//   to surface) of a sphere of an already placed rod or of a wall. The default gap is the
+//   Coulombian range delta* = R, so the gas starts with rods "not interacting with each other", as
+//   the thesis requires, and no wall contact.
+// - The box side comes from the exact area of a straight rod (below); measurements.hpp's
+//   void_ratio, which integrates the union of discs, then gives back the target.
+// - Stresses are per unit out-of-plane thickness of one sphere diameter (2R), the thesis' slab.
+#include "benderlab/dem/interaction_parameters.hpp"
+#include "benderlab/dem/rods.hpp"
+#include "benderlab/dem/system.hpp"
+
+#include <cstdint>
+#include <vector>
+
+namespace benderlab::dem {
+
+// Indices of the four walls in the scene's wall list.
+enum class BoxWall : std::size_t { bottom = 0, top = 1, left = 2, right = 3 };
+inline constexpr std::size_t index_of(BoxWall wall) { return static_cast<std::size_t>(wall); }
+
+// Four walls around [0, side_m] x [0, side_m], normals pointing into the box: bottom z = 0,
+// top z = side_m (normal (0, -1), offset -side_m), left x = 0, right x = side_m.
+std::vector<Wall<2>> square_box_walls(double side_m);
+
+// Throws std::invalid_argument unless the system's walls are those of square_box_walls (by name
+// and order), which the stages and the functions below rely on.
+void require_specimen_box(const System<2>& system);
+
+// Current extent of the four-wall box of a specimen (m, m^2), from the walls' offsets. Throws
+// std::invalid_argument when the system does not have the four walls of square_box_walls.
+double box_width_m(const System<2>& system);
+double box_height_m(const System<2>& system);
+double box_area_m2(const System<2>& system);
+
+// Projected area (x-z plane) of a straight rod of `sphere_count` spheres of radius R whose
+// neighbours overlap by `overlap_m` (m^2). Throws std::invalid_argument when the overlap is outside
+// [0, R] (beyond R, spheres k and k + 2 overlap and the lens sum double counts).
+double straight_rod_area_m2(int sphere_count, double radius_m, double overlap_m);
+
+struct GasSettings {
+  int rod_count = 300;            // thesis 3.4.1
+  int spheres_per_rod = 19;       // Table 3.1
+  double radius_m = 0.5e-6;       // Table 3.1
+  double density_kg_m3 = 2605.0;  // Table 3.1
+  RodCharges charges = RodCharges::ends_positive;
+  double void_ratio = 20.0;       // the "gas" state of 3.4.1
+  double gap_m = 0.5e-6;          // smallest surface gap between rods and to walls at placement
+  std::uint64_t seed = 1;
+  int attempts_per_rod = 100000;  // rejection-sampling cap before giving up with an error
+};
+
+// A specimen in the gas state: the rods (bond overlap = parameters.bond_rest_overlap_m, at rest)
+// in the walled square box, with `parameters` (validated). The box side is
+// sqrt((1 + e) x rod_count x straight_rod_area_m2). The same settings give the same scene.
+// Throws std::invalid_argument naming the setting that is out of range, or when a rod cannot be
+// placed within the attempt cap (the void ratio is too small for the gap).
+SceneState<2> generate_gas(const InteractionParameters& parameters, const GasSettings& settings);
+
+} // namespace benderlab::dem

@@ -1,0 +1,109 @@
+#pragma once
+// The stages of the thesis' specimen preparation and oedometer test (3.4.1-3.4.2), run on a
+// specimen of generate_gas (four walls bottom, top, left, right; see specimen.hpp):
+//   1. isotropic compression: top and right walls move in at a constant speed, and the rods get
+//      the matching affine velocity once, at the start; it stops at the fluid-solid transition;
+//   2. relaxation: walls fixed, background dissipation, until kinetic < 1e-5 x elastic energy;
+//   3. 1-D loading / unloading: the top wall moves a fixed distance per time step until the
+//      vertical stress reaches a target.
+// Stresses are wall forces per unit area of a slab one sphere diameter (2R, largest sphere) thick;
+// the vertical stress is the top wall's (the bottom wall's is reported too), the horizontal one the
+// right wall's.
+//
+// Choices (docs/specimen-preparation.md):
+// - Affine velocity: v += -u_right (x - x_left) / W e_x - u_top (z - z_bottom) / H e_z, given once
+//   at the start to every rod as a rigid body (the value at its centre of mass, so bonds are not
+//   stretched). A free rod then keeps x / W constant exactly, so the gas is compressed
+//   homogeneously instead of piling up at the moving walls. At the transition the walls stop and
+//   the affine field at the current positions is taken away again, so nothing keeps streaming
+//   into the stopped walls.
+// - Fluid-solid transition: both moving walls carry a stress > 0 AND the mean number of other rods
+//   a rod interacts with (mechanical contacts plus long-range-only interactions, measurements.hpp
+//   coordination) is >= 3: a rigid rod in the plane has 3 degrees of freedom, and a frictional
+//   contact fixes 2, so 3 interactions per rod is the isostatic (just rigid) count. Checked every
+//   `check_interval_steps`.
+// - Relaxation compares the kinetic energy with the energy stored in the springs (normal,
+//   tangential, rolling, bonds); the Coulombian ramp potential is left out because attraction
+//   makes it negative, which would make the ratio meaningless.
+// - Every stage has a step cap; reaching it throws StageError (with the report so far).
+#include "benderlab/dem/system.hpp"
+
+#include <cstdint>
+#include <functional>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+namespace benderlab::dem {
+
+// Called now and then with the part of the stage done, in [0, 1], never decreasing. The stop
+// criteria are not linear in time, so it is an estimate (see each stage).
+using StageProgress = std::function<void(double fraction_done)>;
+
+enum class StageStop { fluid_solid_transition, relaxed, target_stress_reached, step_cap };
+
+struct StageReport {
+  std::uint64_t steps = 0;          // time steps this stage ran
+  double vertical_stress_pa = 0.0;  // top wall, at the end
+  double bottom_stress_pa = 0.0;    // bottom wall, at the end
+  double horizontal_stress_pa = 0.0; // right wall, at the end
+  double void_ratio = 0.0;          // at the end, from the exact solid area
+  StageStop stop = StageStop::relaxed;
+  std::string why;                  // the criterion met, with its numbers
+};
+
+// A stage reached its step cap before its stop criterion; report() says where it was.
+class StageError : public std::runtime_error {
+public:
+  StageError(const std::string& message, StageReport report)
+      : std::runtime_error(message), report_(std::move(report)) {}
+  const StageReport& report() const { return report_; }
+
+private:
+  StageReport report_;
+};
+
+struct IsotropicCompressionSettings {
+  // Inward speed of the top and right walls. The thesis gives none; at 5 m/s (0.26 nm per step)
+  // a 30-rod specimen prepares in seconds (docs/specimen-preparation.md for the rate dependence).
+  double wall_speed_m_s = 5.0;
+  double background_damping_kg_s = 3.16e-10; // Table 3.1's compression value (thesis silent here)
+  double interactions_per_rod = 3.0;         // transition: mean rods each rod interacts with
+  std::uint64_t check_interval_steps = 200;
+  std::uint64_t max_steps = 50'000'000;
+};
+
+struct RelaxationSettings {
+  double background_damping_kg_s = 3.16e-9; // Table 3.1
+  double kinetic_to_elastic = 1e-5;         // thesis 3.4.1: five orders of magnitude
+  std::uint64_t check_interval_steps = 200;
+  std::uint64_t max_steps = 50'000'000;
+};
+
+struct OneDimensionalSettings {
+  double target_stress_pa = 0.0;
+  double wall_step_m = 1.6e-11;               // top wall travel per time step (thesis: 1.6e-5 um)
+  double background_damping_kg_s = 3.16e-10;  // Table 3.1
+  std::uint64_t progress_interval_steps = 1000;
+  std::uint64_t max_steps = 500'000'000;
+};
+
+// Progress estimate: the interactions per rod over the transition value.
+StageReport compress_isotropically(System<2>& system, const IsotropicCompressionSettings& settings,
+                                   const StageProgress& progress = {});
+
+// Progress estimate: how far log(kinetic / elastic) has come from its start towards the target.
+StageReport relax(System<2>& system, const RelaxationSettings& settings, const StageProgress& progress = {});
+
+// The top wall moves down (load) or up (unload) until the stresses on the top AND the bottom wall
+// are >= (load) or <= (unload) the target, checked every step, then stops: the top wall alone
+// reaches a target within a few steps, on its own contacts, long before the load has crossed the
+// specimen. Throws std::invalid_argument when the target is not above the lower (load) / below
+// the higher (unload) of the two current stresses, is negative or not finite, or the wall step
+// is not positive. Progress estimate: the stress change done so far.
+StageReport load_to_stress(System<2>& system, const OneDimensionalSettings& settings,
+                           const StageProgress& progress = {});
+StageReport unload_to_stress(System<2>& system, const OneDimensionalSettings& settings,
+                             const StageProgress& progress = {});
+
+} // namespace benderlab::dem

@@ -1,0 +1,258 @@
+#include "benderlab/dem/stages.hpp"
+
+#include "benderlab/dem/measurements.hpp"
+#include "benderlab/dem/specimen.hpp"
+
+#include "number_text.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+
+namespace benderlab::dem {
+namespace {
+
+// Out-of-plane thickness of the pseudo-2-D slab: one sphere diameter.
+double slab_thickness_m(const System<2>& system) {
+  const auto& radius = system.particles().radius;
+  if (radius.empty()) throw std::invalid_argument("stage: the specimen has no spheres");
+  return 2.0 * *std::max_element(radius.begin(), radius.end());
+}
+
+double vertical_stress_pa(const System<2>& system) {
+  return wall_normal_stress(system, index_of(BoxWall::top), box_width_m(system), slab_thickness_m(system));
+}
+
+double bottom_stress_pa(const System<2>& system) {
+  return wall_normal_stress(system, index_of(BoxWall::bottom), box_width_m(system), slab_thickness_m(system));
+}
+
+double horizontal_stress_pa(const System<2>& system) {
+  return wall_normal_stress(system, index_of(BoxWall::right), box_height_m(system), slab_thickness_m(system));
+}
+
+StageReport report_of(const System<2>& system, std::uint64_t steps, StageStop stop, std::string why) {
+  StageReport r;
+  r.steps = steps;
+  r.vertical_stress_pa = vertical_stress_pa(system);
+  r.bottom_stress_pa = bottom_stress_pa(system);
+  r.horizontal_stress_pa = horizontal_stress_pa(system);
+  r.void_ratio = void_ratio(system.particles(), box_area_m2(system));
+  r.stop = stop;
+  r.why = std::move(why);
+  return r;
+}
+
+// Every wall still, moving along no table: stages own the wall motion.
+void set_wall_speeds(System<2>& system, double top_m_s, double right_m_s) {
+  for (std::size_t w = 0; w < system.walls().size(); ++w) system.wall(w).motion = WallMotion{};
+  system.wall(index_of(BoxWall::top)).motion.velocity_m_s = top_m_s;
+  system.wall(index_of(BoxWall::right)).motion.velocity_m_s = right_m_s;
+}
+
+void require_positive_count(std::uint64_t value, const char* stage, const char* name) {
+  if (value == 0) throw std::invalid_argument(std::string(stage) + ": " + name + " must be at least 1");
+}
+
+void require_finite(double value, const char* stage, const char* name, const char* unit, bool positive) {
+  const bool ok = std::isfinite(value) && (positive ? value > 0.0 : value >= 0.0);
+  if (!ok) {
+    throw std::invalid_argument(std::string(stage) + ": " + name + " = " + number_text(value) + " " + unit +
+                                (positive ? " must be finite and > 0" : " must be finite and >= 0"));
+  }
+}
+
+// Passes a never-decreasing fraction in [0, 1] to the callback, when there is one.
+class ProgressMeter {
+public:
+  explicit ProgressMeter(const StageProgress& callback) : callback_(callback) {}
+  void report(double fraction) {
+    if (!callback_) return;
+    if (std::isfinite(fraction)) best_ = std::max(best_, std::clamp(fraction, 0.0, 1.0));
+    callback_(best_);
+  }
+
+private:
+  const StageProgress& callback_;
+  double best_ = 0.0;
+};
+
+[[noreturn]] void throw_at_cap(const System<2>& system, const char* stage, std::uint64_t steps,
+                               const std::string& state) {
+  std::ostringstream msg;
+  msg << stage << ": stopped at the cap of " << steps << " steps before its criterion (" << state
+      << "); raise max_steps or check the settings";
+  throw StageError(msg.str(), report_of(system, steps, StageStop::step_cap, "step cap: " + state));
+}
+
+// The affine velocity of a homogeneous compression at the walls' current speeds, for every rod
+// as a rigid body (taken at its centre of mass); `sign` +1 adds it, -1 takes it away.
+void add_affine_velocity(System<2>& system, double sign) {
+  const double width = box_width_m(system);
+  const double height = box_height_m(system);
+  const double x_left = system.walls()[index_of(BoxWall::left)].offset_m;
+  const double z_bottom = system.walls()[index_of(BoxWall::bottom)].offset_m;
+  const double u_right = system.walls()[index_of(BoxWall::right)].motion.velocity_m_s;
+  const double u_top = system.walls()[index_of(BoxWall::top)].motion.velocity_m_s;
+  Particles<2>& p = system.mutable_particles();
+
+  struct Body {
+    double mass = 0.0;
+    Vec<2> moment = Vec<2>::Zero(); // sum of m x
+  };
+  std::map<std::int32_t, Body> rods;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.rod[i] == no_rod) continue;
+    Body& body = rods[p.rod[i]];
+    body.mass += p.mass[i];
+    body.moment += p.mass[i] * p.position[i];
+  }
+  const auto affine = [&](const Vec<2>& x) {
+    return Vec<2>(-u_right * (x.x() - x_left) / width, -u_top * (x.y() - z_bottom) / height);
+  };
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const Vec<2> at = p.rod[i] == no_rod ? p.position[i] : Vec<2>(rods[p.rod[i]].moment / rods[p.rod[i]].mass);
+    p.velocity[i] += sign * affine(at);
+  }
+}
+
+// Springs only: the Coulombian potential is negative under attraction (see stages.hpp).
+double stored_spring_energy_j(const Energies& e) {
+  return e.normal_elastic_j + e.tangential_elastic_j + e.rolling_elastic_j + e.bond_j;
+}
+
+} // namespace
+
+StageReport compress_isotropically(System<2>& system, const IsotropicCompressionSettings& settings,
+                                   const StageProgress& progress) {
+  const char* stage = "isotropic compression";
+  require_specimen_box(system);
+  require_finite(settings.wall_speed_m_s, stage, "wall speed", "m/s", true);
+  require_finite(settings.interactions_per_rod, stage, "interactions per rod", "", true);
+  require_positive_count(settings.check_interval_steps, stage, "check interval");
+  require_positive_count(settings.max_steps, stage, "max steps");
+  system.set_background_damping(settings.background_damping_kg_s);
+  set_wall_speeds(system, settings.wall_speed_m_s, settings.wall_speed_m_s);
+  add_affine_velocity(system, 1.0);
+  const auto stop_moving = [&] {
+    add_affine_velocity(system, -1.0); // at the walls' speeds, so before they stop
+    set_wall_speeds(system, 0.0, 0.0);
+  };
+
+  ProgressMeter meter(progress);
+  std::ostringstream state;
+  for (std::uint64_t steps = 0; steps < settings.max_steps;) {
+    const std::uint64_t chunk = std::min(settings.check_interval_steps, settings.max_steps - steps);
+    system.run(chunk);
+    steps += chunk;
+    const double top = vertical_stress_pa(system);
+    const double right = horizontal_stress_pa(system);
+    const Coordination c = coordination(system);
+    const double per_rod = c.mechanical_per_rod + c.long_range_per_rod;
+    state.str("");
+    state << "top wall " << top << " Pa, right wall " << right << " Pa, " << per_rod
+          << " interactions per rod (" << c.mechanical_per_rod << " mechanical), transition at "
+          << settings.interactions_per_rod;
+    if (top > 0.0 && right > 0.0 && per_rod >= settings.interactions_per_rod) {
+      stop_moving();
+      return report_of(system, steps, StageStop::fluid_solid_transition, state.str());
+    }
+    meter.report(per_rod / settings.interactions_per_rod);
+  }
+  stop_moving();
+  throw_at_cap(system, stage, settings.max_steps, state.str());
+}
+
+StageReport relax(System<2>& system, const RelaxationSettings& settings, const StageProgress& progress) {
+  const char* stage = "relaxation";
+  require_specimen_box(system);
+  require_finite(settings.kinetic_to_elastic, stage, "kinetic to elastic energy ratio", "", true);
+  require_positive_count(settings.check_interval_steps, stage, "check interval");
+  require_positive_count(settings.max_steps, stage, "max steps");
+  system.set_background_damping(settings.background_damping_kg_s);
+  set_wall_speeds(system, 0.0, 0.0);
+
+  ProgressMeter meter(progress);
+  const auto ratio_now = [&] {
+    const Energies e = system.energies();
+    return e.kinetic_j() / stored_spring_energy_j(e);
+  };
+  const double start = std::log(ratio_now());
+  const double goal = std::log(settings.kinetic_to_elastic);
+  std::ostringstream state;
+  for (std::uint64_t steps = 0; steps < settings.max_steps;) {
+    const std::uint64_t chunk = std::min(settings.check_interval_steps, settings.max_steps - steps);
+    system.run(chunk);
+    steps += chunk;
+    const double ratio = ratio_now();
+    state.str("");
+    state << "kinetic / spring energy " << ratio << ", target below " << settings.kinetic_to_elastic;
+    if (ratio < settings.kinetic_to_elastic) return report_of(system, steps, StageStop::relaxed, state.str());
+    meter.report((start - std::log(ratio)) / (start - goal));
+  }
+  throw_at_cap(system, stage, settings.max_steps, state.str());
+}
+
+namespace {
+
+// Shared by loading (direction +1, the top wall moves down) and unloading (-1).
+StageReport move_top_wall_to_stress(System<2>& system, const OneDimensionalSettings& settings,
+                                    const StageProgress& progress, double direction) {
+  const bool loading = direction > 0.0;
+  const char* stage = loading ? "1-D loading" : "1-D unloading";
+  require_specimen_box(system);
+  require_finite(settings.wall_step_m, stage, "wall step", "m per time step", true);
+  require_finite(settings.target_stress_pa, stage, "target stress", "Pa", false);
+  require_positive_count(settings.max_steps, stage, "max steps");
+  require_positive_count(settings.progress_interval_steps, stage, "progress interval");
+  // The stress that must pass the target: both walls' when loading (the lower), both when
+  // unloading (the higher), so the load has crossed the specimen and not only its top layer.
+  const auto controlled = [&] {
+    const double top = vertical_stress_pa(system);
+    const double bottom = bottom_stress_pa(system);
+    return loading ? std::min(top, bottom) : std::max(top, bottom);
+  };
+  const char* which = loading ? "the lower" : "the higher";
+  const double start = controlled();
+  const double target = settings.target_stress_pa;
+  if (loading ? !(target > start) : !(target < start)) {
+    // start + 0.0: a wall that nothing touches reads -0, which would print as "-0 Pa".
+    throw std::invalid_argument(std::string(stage) + ": target vertical stress " + number_text(target) +
+                                " Pa must be " + (loading ? "above" : "below") + " the current " +
+                                number_text(start + 0.0) + " Pa (" + which + " of the top and bottom walls)");
+  }
+  system.set_background_damping(settings.background_damping_kg_s);
+  set_wall_speeds(system, direction * settings.wall_step_m / system.time_step_s(), 0.0);
+
+  ProgressMeter meter(progress);
+  for (std::uint64_t steps = 1; steps <= settings.max_steps; ++steps) {
+    system.step();
+    const double stress = controlled();
+    if (loading ? stress >= target : stress <= target) {
+      set_wall_speeds(system, 0.0, 0.0);
+      return report_of(system, steps, StageStop::target_stress_reached,
+                       std::string(which) + " of the top and bottom wall stresses, " + number_text(stress) +
+                           " Pa, reached the target " + number_text(target) + " Pa");
+    }
+    if (steps % settings.progress_interval_steps == 0) meter.report((stress - start) / (target - start));
+  }
+  set_wall_speeds(system, 0.0, 0.0);
+  throw_at_cap(system, stage, settings.max_steps,
+               std::string(which) + " of the top and bottom wall stresses " + number_text(controlled()) +
+                   " Pa, target " + number_text(target) + " Pa");
+}
+
+} // namespace
+
+StageReport load_to_stress(System<2>& system, const OneDimensionalSettings& settings, const StageProgress& progress) {
+  return move_top_wall_to_stress(system, settings, progress, 1.0);
+}
+
+StageReport unload_to_stress(System<2>& system, const OneDimensionalSettings& settings,
+                             const StageProgress& progress) {
+  return move_top_wall_to_stress(system, settings, progress, -1.0);
+}
+
+} // namespace benderlab::dem

@@ -1,0 +1,237 @@
+#include <catch2/catch.hpp>
+
+#include "benderlab/dem/measurements.hpp"
+#include "benderlab/dem/specimen.hpp"
+#include "benderlab/dem/stages.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <vector>
+
+using namespace benderlab::dem;
+
+namespace {
+
+constexpr double diameter_m = 1e-6; // slab thickness of the stresses: one sphere diameter
+
+// A reduced specimen: short rods (7 spheres) so each test runs in well under a second; water at
+// pH 4 (kCoul 0.5 N/m, edges positive).
+System<2> reduced_gas(double coulomb_n_m = 0.5, RodCharges charges = RodCharges::ends_positive) {
+  GasSettings g;
+  g.rod_count = 12;
+  g.spheres_per_rod = 7;
+  g.charges = charges;
+  g.seed = 21;
+  return System<2>(generate_gas(thesis_table_3_1(coulomb_n_m, 0.0), g), {});
+}
+
+IsotropicCompressionSettings quick_compression() {
+  IsotropicCompressionSettings s;
+  s.wall_speed_m_s = 10.0;
+  s.max_steps = 200'000;
+  return s;
+}
+
+double top_stress(const System<2>& s) {
+  return wall_normal_stress(s, index_of(BoxWall::top), box_width_m(s), diameter_m);
+}
+
+// Loading waits until the load has reached the bottom wall too.
+double lower_wall_stress(const System<2>& s) {
+  return std::min(top_stress(s), wall_normal_stress(s, index_of(BoxWall::bottom), box_width_m(s), diameter_m));
+}
+
+// Records what a stage reports as done.
+struct ProgressLog {
+  std::vector<double> fractions;
+  StageProgress callback() {
+    return [this](double f) { fractions.push_back(f); };
+  }
+  bool monotone_in_unit_interval() const {
+    for (std::size_t k = 0; k < fractions.size(); ++k) {
+      if (fractions[k] < 0.0 || fractions[k] > 1.0) return false;
+      if (k > 0 && fractions[k] < fractions[k - 1]) return false;
+    }
+    return true;
+  }
+};
+
+// A specimen just past the fluid-solid transition, walls at rest.
+System<2> compressed_specimen() {
+  System<2> system = reduced_gas();
+  compress_isotropically(system, quick_compression());
+  return system;
+}
+
+} // namespace
+
+TEST_CASE("isotropic compression stops at the fluid-solid transition", "[dem][stages]") {
+  System<2> system = reduced_gas();
+  const double side = box_width_m(system);
+  ProgressLog log;
+  const IsotropicCompressionSettings settings = quick_compression();
+  const StageReport r = compress_isotropically(system, settings, log.callback());
+  CHECK(r.stop == StageStop::fluid_solid_transition);
+  CHECK(r.steps % settings.check_interval_steps == 0);
+
+  // The moving walls carried load when it stopped (the force on the wall, read directly).
+  const double top_force = -system.walls()[index_of(BoxWall::top)].force_n.dot(Vec<2>(0.0, -1.0));
+  const double right_force = -system.walls()[index_of(BoxWall::right)].force_n.dot(Vec<2>(-1.0, 0.0));
+  CHECK(top_force > 0.0);
+  CHECK(right_force > 0.0);
+  CHECK(r.vertical_stress_pa == Approx(top_force / (box_width_m(system) * diameter_m)).epsilon(1e-12));
+  const Coordination c = coordination(system);
+  CHECK(c.mechanical_per_rod + c.long_range_per_rod >= settings.interactions_per_rod);
+
+  // Both walls travelled speed x time; the others stayed; all are at rest now.
+  const double travel = settings.wall_speed_m_s * static_cast<double>(r.steps) * system.time_step_s();
+  CHECK(box_width_m(system) == Approx(side - travel).epsilon(1e-9));
+  CHECK(box_height_m(system) == Approx(side - travel).epsilon(1e-9));
+  CHECK(system.walls()[index_of(BoxWall::left)].offset_m == 0.0);
+  CHECK(system.walls()[index_of(BoxWall::bottom)].offset_m == 0.0);
+  for (const Wall<2>& wall : system.walls()) CHECK(wall.motion.velocity_m_s == 0.0);
+
+  CHECK(r.void_ratio == Approx(void_ratio(system.particles(), box_area_m2(system))).epsilon(1e-12));
+  CHECK(r.void_ratio < 20.0);
+  CHECK(system.parameters().background_damping_kg_s == settings.background_damping_kg_s);
+  CHECK(!log.fractions.empty());
+  CHECK(log.monotone_in_unit_interval());
+}
+
+TEST_CASE("isotropic compression gives rods the affine velocity of their centre", "[dem][stages]") {
+  // With the cap at one step, the velocities after that step are the affine field plus one step
+  // of forces (none: the gas does not interact and touches no wall).
+  System<2> system = reduced_gas();
+  const double side = box_width_m(system);
+  IsotropicCompressionSettings settings = quick_compression();
+  settings.max_steps = 1;
+  settings.check_interval_steps = 1;
+  settings.background_damping_kg_s = 0.0; // drag would slow the rods by 1e-5 of their speed
+  const std::vector<Vec<2>> before = system.particles().position;
+  CHECK_THROWS_AS(compress_isotropically(system, settings), StageError);
+  // At the cap the affine field is taken away again, so each rod moved one step of the field
+  // at its centre and now rests.
+  const Particles<2>& p = system.particles();
+  const double dt = system.time_step_s();
+  for (std::size_t i = 0; i < p.size(); i += 7) {
+    Vec<2> centre = Vec<2>::Zero();
+    for (std::size_t k = i; k < i + 7; ++k) centre += before[k] / 7.0;
+    const Vec<2> expected = -settings.wall_speed_m_s / side * centre * dt;
+    for (std::size_t k = i; k < i + 7; ++k) {
+      CHECK((p.position[k] - before[k] - expected).norm() < 1e-9 * expected.norm());
+      CHECK(p.velocity[k].norm() < 1e-9 * settings.wall_speed_m_s);
+    }
+  }
+}
+
+TEST_CASE("relaxation brings kinetic energy below 1e-5 of the spring energy", "[dem][stages]") {
+  System<2> system = compressed_specimen();
+  const double width = box_width_m(system);
+  const double height = box_height_m(system);
+  RelaxationSettings settings;
+  settings.max_steps = 400'000;
+  ProgressLog log;
+  const StageReport r = relax(system, settings, log.callback());
+  CHECK(r.stop == StageStop::relaxed);
+  const Energies e = system.energies();
+  const double springs = e.normal_elastic_j + e.tangential_elastic_j + e.rolling_elastic_j + e.bond_j;
+  CHECK(springs > 0.0);
+  CHECK(e.kinetic_j() < 1e-5 * springs);
+  CHECK(box_width_m(system) == width);
+  CHECK(box_height_m(system) == height);
+  CHECK(log.monotone_in_unit_interval());
+}
+
+TEST_CASE("a stage that reaches its step cap says so", "[dem][stages]") {
+  System<2> system = compressed_specimen();
+  RelaxationSettings settings;
+  settings.max_steps = 400;
+  try {
+    relax(system, settings);
+    FAIL("relaxation finished in 400 steps");
+  } catch (const StageError& error) {
+    CHECK_THAT(error.what(), Catch::Contains("relaxation: stopped at the cap of 400 steps"));
+    CHECK(error.report().stop == StageStop::step_cap);
+    CHECK(error.report().steps == 400u);
+  }
+}
+
+TEST_CASE("1-D loading stops at the first step past the target and unloading rebounds", "[dem][stages]") {
+  System<2> system = compressed_specimen();
+  system.run(2000); // let the impact of the stopped walls fade
+  OneDimensionalSettings load;
+  load.wall_step_m = 2e-11;
+  load.target_stress_pa = lower_wall_stress(system) + 50e3;
+
+  // The same loading by hand, on a copy: the stage must stop where the stress first crosses.
+  System<2> by_hand = system;
+  by_hand.wall(index_of(BoxWall::top)).motion.velocity_m_s = load.wall_step_m / by_hand.time_step_s();
+  by_hand.set_background_damping(load.background_damping_kg_s);
+  std::uint64_t crossing = 0;
+  double before_crossing = lower_wall_stress(by_hand);
+  while (lower_wall_stress(by_hand) < load.target_stress_pa && crossing < 200'000) {
+    before_crossing = lower_wall_stress(by_hand);
+    by_hand.step();
+    ++crossing;
+  }
+
+  const double e_start = void_ratio(system.particles(), box_area_m2(system));
+  const double height_start = box_height_m(system);
+  const StageReport loaded = load_to_stress(system, load);
+  REQUIRE(loaded.stop == StageStop::target_stress_reached);
+  CHECK(loaded.steps == crossing);
+  const double reached = std::min(loaded.vertical_stress_pa, loaded.bottom_stress_pa);
+  CHECK(reached >= load.target_stress_pa);
+  CHECK(reached - load.target_stress_pa <= reached - before_crossing);
+  CHECK(loaded.void_ratio < e_start);
+  CHECK(box_height_m(system) == Approx(height_start - static_cast<double>(loaded.steps) * load.wall_step_m).epsilon(1e-9));
+
+  OneDimensionalSettings unload = load;
+  unload.target_stress_pa = 0.2 * reached;
+  const StageReport unloaded = unload_to_stress(system, unload);
+  REQUIRE(unloaded.stop == StageStop::target_stress_reached);
+  CHECK(unloaded.vertical_stress_pa <= unload.target_stress_pa);
+  CHECK(unloaded.bottom_stress_pa <= unload.target_stress_pa);
+  CHECK(unloaded.void_ratio > loaded.void_ratio);
+
+  OneDimensionalSettings reload = load;
+  reload.target_stress_pa = 3.0 * reached;
+  const StageReport reloaded = load_to_stress(system, reload);
+  CHECK(reloaded.stop == StageStop::target_stress_reached);
+  CHECK(std::min(reloaded.vertical_stress_pa, reloaded.bottom_stress_pa) >= reload.target_stress_pa);
+  CHECK(reloaded.void_ratio < unloaded.void_ratio);
+}
+
+TEST_CASE("1-D stages refuse targets on the wrong side of the current stress", "[dem][stages]") {
+  System<2> system = reduced_gas(); // at rest: zero vertical stress
+  OneDimensionalSettings s;
+  s.target_stress_pa = 0.0;
+  CHECK_THROWS_WITH(load_to_stress(system, s), Catch::Contains("1-D loading: target vertical stress 0 Pa must be above"));
+  CHECK_THROWS_WITH(unload_to_stress(system, s), Catch::Contains("must be below the current 0 Pa"));
+  s.target_stress_pa = -5.0;
+  CHECK_THROWS_WITH(unload_to_stress(system, s), Catch::Contains("target stress = -5 Pa must be finite and >= 0"));
+  s.target_stress_pa = std::numeric_limits<double>::quiet_NaN();
+  CHECK_THROWS_WITH(load_to_stress(system, s), Catch::Contains("target stress = nan Pa"));
+  s.target_stress_pa = 1e3;
+  s.wall_step_m = 0.0;
+  CHECK_THROWS_WITH(load_to_stress(system, s), Catch::Contains("wall step = 0 m per time step must be finite and > 0"));
+  IsotropicCompressionSettings iso;
+  iso.wall_speed_m_s = -1.0;
+  CHECK_THROWS_WITH(compress_isotropically(system, iso), Catch::Contains("wall speed = -1 m/s"));
+  RelaxationSettings relaxation;
+  relaxation.max_steps = 0;
+  CHECK_THROWS_WITH(relax(system, relaxation), Catch::Contains("relaxation: max steps must be at least 1"));
+  // The step count is what was asked: nothing ran.
+  CHECK(system.step_count() == 0u);
+}
+
+TEST_CASE("stages need the four walls of the specimen box", "[dem][stages]") {
+  GasSettings few;
+  few.rod_count = 3;
+  SceneState<2> scene = generate_gas(thesis_table_3_1(0.5, 0.0), few);
+  scene.walls.pop_back();
+  System<2> system(scene, {});
+  CHECK_THROWS_WITH(relax(system, RelaxationSettings{}), Catch::Contains("four walls bottom, top, left, right"));
+}
