@@ -9,6 +9,7 @@ Command filter_command();
 Command inspect_command();
 Command unsat_command();
 Command dem_command();
+Command compress_command();
 
 const std::vector<Command>& all_commands() {
   static const std::vector<Command> commands = {
@@ -18,6 +19,7 @@ const std::vector<Command>& all_commands() {
       inspect_command(),
       unsat_command(),
       dem_command(),
+      compress_command(),
   };
   return commands;
 }

@@ -1,6 +1,6 @@
 #include "benderlab/experiments/dem_scene.hpp"
 
-#include "strict_toml.hpp"
+#include "scene_tables.hpp"
 
 #include "benderlab/dem/rods.hpp"
 
@@ -13,12 +13,6 @@ namespace benderlab::experiments {
 namespace {
 
 using dem::Vec;
-
-std::string str(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
 
 template <int D> std::string_view layout() { return D == 2 ? "[x, z]" : "[x, y, z]"; }
 
@@ -44,29 +38,6 @@ template <int D> Vec<D> direction(StrictTable& t, std::string_view key) {
   return v.normalized();
 }
 
-double positive(StrictTable& t, std::string_view key) {
-  const double v = t.number(key);
-  if (!(v > 0.0)) t.fail(key, "must be > 0, found " + str(v));
-  return v;
-}
-
-double non_negative_or(StrictTable& t, std::string_view key, double fallback) {
-  const auto v = t.optional_number(key);
-  if (v && !(*v >= 0.0)) t.fail(key, "must be >= 0, found " + str(*v));
-  return v.value_or(fallback);
-}
-
-std::uint64_t positive_count(StrictTable& t, std::string_view key, std::int64_t value) {
-  if (value < 1) t.fail(key, "must be an integer >= 1, found " + std::to_string(value));
-  return static_cast<std::uint64_t>(value);
-}
-
-StrictTable required_table(StrictTable& parent, std::string_view key) {
-  auto t = parent.optional_table(key);
-  if (!t) parent.fail(key, "table [" + std::string(key) + "] missing (required)");
-  return std::move(*t);
-}
-
 DemRunSettings read_run(StrictTable& t) {
   t.take_only({"dimension", "duration_s", "steps", "time_step_s", "time_step_fraction", "threads", "skin_m",
                "record_every_steps"});
@@ -80,59 +51,20 @@ DemRunSettings read_run(StrictTable& t) {
   const auto steps = t.optional_integer("steps");
   if (duration.has_value() == steps.has_value()) t.fail_here("give exactly one of duration_s and steps");
   if (duration) {
-    if (!(*duration > 0.0)) t.fail("duration_s", "must be > 0, found " + str(*duration));
+    if (!(*duration > 0.0)) t.fail("duration_s", "must be > 0, found " + number_text(*duration));
     run.duration_s = *duration;
   } else {
     run.steps = positive_count(t, "steps", *steps);
   }
-  if (t.has("time_step_s")) run.system.time_step_s = positive(t, "time_step_s");
-  if (const auto fraction = t.optional_number("time_step_fraction")) {
-    if (!(*fraction > 0.0 && *fraction < 1.0)) {
-      t.fail("time_step_fraction", "must lie in (0, 1), found " + str(*fraction));
-    }
-    run.system.time_step_fraction = *fraction;
-  }
-  if (const auto threads = t.optional_integer("threads")) {
-    run.system.threads = static_cast<int>(positive_count(t, "threads", *threads));
-  }
-  if (t.has("skin_m")) run.system.skin_m = positive(t, "skin_m");
+  read_system_settings(t, run.system);
   if (const auto every = t.optional_integer("record_every_steps")) {
     run.record_every_steps = positive_count(t, "record_every_steps", *every);
   }
   return run;
 }
 
-// [contact] gives every sphere-sphere value (the normal stiffness is required); [wall_contact]
-// starts from them and changes what it names.
-dem::ContactParameters read_contact(StrictTable& t, const dem::ContactParameters* fallback) {
-  t.take_only({"normal_stiffness_n_m", "normal_damping_kg_s", "tangential_stiffness_n_m", "tangential_damping_kg_s",
-               "friction_coefficient", "rolling_stiffness_n_m", "rolling_damping_kg_s",
-               "rolling_friction_coefficient"});
-  dem::ContactParameters c = fallback ? *fallback : dem::ContactParameters{};
-  if (!fallback || t.has("normal_stiffness_n_m")) c.normal_stiffness_n_m = positive(t, "normal_stiffness_n_m");
-  c.normal_damping_kg_s = non_negative_or(t, "normal_damping_kg_s", c.normal_damping_kg_s);
-  c.tangential_stiffness_n_m = non_negative_or(t, "tangential_stiffness_n_m", c.tangential_stiffness_n_m);
-  c.tangential_damping_kg_s = non_negative_or(t, "tangential_damping_kg_s", c.tangential_damping_kg_s);
-  c.friction_coefficient = non_negative_or(t, "friction_coefficient", c.friction_coefficient);
-  c.rolling_stiffness_n_m = non_negative_or(t, "rolling_stiffness_n_m", c.rolling_stiffness_n_m);
-  c.rolling_damping_kg_s = non_negative_or(t, "rolling_damping_kg_s", c.rolling_damping_kg_s);
-  c.rolling_friction_coefficient =
-      non_negative_or(t, "rolling_friction_coefficient", c.rolling_friction_coefficient);
-  return c;
-}
-
 dem::InteractionParameters read_interactions(StrictTable& root) {
-  dem::InteractionParameters p;
-  StrictTable contact = required_table(root, "contact");
-  p.sphere_contact = read_contact(contact, nullptr);
-  auto wall_contact = root.optional_table("wall_contact");
-  p.wall_contact = wall_contact ? read_contact(*wall_contact, &p.sphere_contact) : p.sphere_contact;
-  if (auto coulomb = root.optional_table("coulomb")) {
-    coulomb->take_only({"stiffness_n_m", "range_m"});
-    p.coulomb.stiffness_n_m = positive(*coulomb, "stiffness_n_m");
-    p.coulomb.range_m = positive(*coulomb, "range_m");
-  }
-  p.bond_rest_overlap_m = non_negative_or(root, "bond_rest_overlap_m", 0.0);
+  dem::InteractionParameters p = read_material(root);
   p.background_damping_kg_s = non_negative_or(root, "background_damping_kg_s", 0.0);
   return p;
 }
@@ -181,14 +113,6 @@ template <int D> void add_sphere(StrictTable& t, dem::Particles<D>& particles) {
   at_table(t, [&] { particles.add(s); });
 }
 
-dem::RodCharges rod_charges(StrictTable& t) {
-  const std::string name = t.optional_string("charges").value_or("none");
-  if (name == "none") return dem::RodCharges::none;
-  if (name == "all_negative") return dem::RodCharges::all_negative;
-  if (name == "ends_positive") return dem::RodCharges::ends_positive;
-  t.fail("charges", "expected \"none\", \"all_negative\" or \"ends_positive\", found \"" + name + "\"");
-}
-
 template <int D> void add_rod(StrictTable& t, dem::SceneState<D>& s) {
   t.take_only({"centre_m", "axis", "sphere_count", "radius_m", "density_kg_m3", "overlap_m", "velocity_m_s",
                "charges"});
@@ -206,11 +130,11 @@ template <int D> void add_rod(StrictTable& t, dem::SceneState<D>& s) {
   rod.density_kg_m3 = positive(t, "density_kg_m3");
   rod.overlap_m = non_negative_or(t, "overlap_m", bond_rest_overlap_m);
   if (!(rod.overlap_m < 2.0 * rod.radius_m)) {
-    t.fail("overlap_m", "must be below the sphere diameter " + str(2.0 * rod.radius_m) + " m, found " +
-                            str(rod.overlap_m));
+    t.fail("overlap_m", "must be below the sphere diameter " + number_text(2.0 * rod.radius_m) + " m, found " +
+                            number_text(rod.overlap_m));
   }
   rod.velocity_m_s = vector_or_zero<D>(t, "velocity_m_s");
-  rod.charges = rod_charges(t);
+  rod.charges = read_rod_charges(t, dem::RodCharges::none);
   at_table(t, [&] { dem::add_rod(rod, s.particles, s.bonds); });
 }
 

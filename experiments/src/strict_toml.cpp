@@ -201,4 +201,33 @@ void StrictTable::take_only(std::initializer_list<std::string_view> keys) {
           "unknown key (" + (name_.empty() ? std::string("the top level") : name_) + " takes " + takes + ")");
 }
 
+std::string number_text(double value) {
+  std::ostringstream s;
+  s << value;
+  return s.str();
+}
+
+double positive(StrictTable& t, std::string_view key) {
+  const double v = t.number(key);
+  if (!(v > 0.0)) t.fail(key, "must be > 0, found " + number_text(v));
+  return v;
+}
+
+double non_negative_or(StrictTable& t, std::string_view key, double fallback) {
+  const auto v = t.optional_number(key);
+  if (v && !(*v >= 0.0)) t.fail(key, "must be >= 0, found " + number_text(*v));
+  return v.value_or(fallback);
+}
+
+std::uint64_t positive_count(StrictTable& t, std::string_view key, std::int64_t value) {
+  if (value < 1) t.fail(key, "must be an integer >= 1, found " + std::to_string(value));
+  return static_cast<std::uint64_t>(value);
+}
+
+StrictTable required_table(StrictTable& parent, std::string_view key) {
+  auto t = parent.optional_table(key);
+  if (!t) parent.fail(key, "table [" + std::string(key) + "] missing (required)");
+  return std::move(*t);
+}
+
 } // namespace benderlab::experiments

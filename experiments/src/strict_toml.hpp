@@ -73,4 +73,11 @@ private:
   std::set<std::string, std::less<>> declared_;
 };
 
+// Checked values shared by the scene readers; each fails at the value with the number found.
+std::string number_text(double value); // as the messages print it
+double positive(StrictTable& t, std::string_view key);
+double non_negative_or(StrictTable& t, std::string_view key, double fallback);
+std::uint64_t positive_count(StrictTable& t, std::string_view key, std::int64_t value);
+StrictTable required_table(StrictTable& parent, std::string_view key);
+
 } // namespace benderlab::experiments

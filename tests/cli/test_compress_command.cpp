@@ -1,0 +1,128 @@
+// benderlab compress: the reduced water pH 4 scene from the command line (curve, pictures,
+// snapshots, summary), and a bad scene file.
+#include <catch2/catch.hpp>
+
+#include "run_cli.hpp"
+#include "scratch_folder.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+const std::string reduced_scene = std::string(BENDERLAB_SOURCE_DIR) + "/experiments/compression/reduced_water_ph4.toml";
+
+std::string in_quotes(const std::filesystem::path& p) { return "'" + p.string() + "'"; }
+
+std::vector<std::string> cells(const std::string& line) {
+  std::vector<std::string> out;
+  std::stringstream s(line);
+  for (std::string cell; std::getline(s, cell, ',');) out.push_back(cell);
+  return out;
+}
+
+struct Curve {
+  std::vector<std::string> header;
+  std::vector<std::string> stage;
+  std::map<std::string, std::vector<double>> column; // every column but the stage
+};
+
+Curve read_curve(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  Curve curve;
+  std::string line;
+  std::getline(in, line);
+  curve.header = cells(line);
+  while (std::getline(in, line)) {
+    const auto row = cells(line);
+    REQUIRE(row.size() == curve.header.size());
+    curve.stage.push_back(row[0]);
+    for (std::size_t k = 1; k < row.size(); ++k) curve.column[curve.header[k]].push_back(std::stod(row[k]));
+  }
+  return curve;
+}
+
+// Void ratio at the last row of `stage`.
+double last_void_ratio(const Curve& curve, const std::string& stage) {
+  const auto at = std::find(curve.stage.rbegin(), curve.stage.rend(), stage);
+  REQUIRE(at != curve.stage.rend());
+  return curve.column.at("void_ratio")[static_cast<std::size_t>(curve.stage.rend() - at) - 1];
+}
+
+} // namespace
+
+TEST_CASE("compress runs a reduced scene into a curve pictures and snapshots", "[cli][compress]") {
+  const ScratchFolder scratch("compress-reduced");
+  const auto out = scratch / "out";
+  const CliResult r = run_cli("compress " + in_quotes(reduced_scene) + " --output " + in_quotes(out) + " --json");
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+
+  const Curve curve = read_curve(out / "curve.csv");
+  for (const char* column : {"stage", "step", "time_s", "void_ratio", "top_stress_pa", "bottom_stress_pa",
+                             "vertical_stress_pa", "horizontal_stress_pa", "average_stress_zz_pa",
+                             "average_stress_xx_pa", "mechanical_contacts_per_rod", "long_range_interactions_per_rod",
+                             "edge_to_face_contacts", "kinetic_j", "elastic_j"}) {
+    INFO(column);
+    CHECK(std::find(curve.header.begin(), curve.header.end(), column) != curve.header.end());
+  }
+  // Loading packs the rods closer (e falls), unloading lets them swell (e rises).
+  const double prepared = last_void_ratio(curve, "relaxation");
+  const double loaded = last_void_ratio(curve, "load_1_40kPa");
+  const double unloaded = last_void_ratio(curve, "unload_1_10kPa");
+  const double reloaded = last_void_ratio(curve, "load_2_80kPa");
+  CHECK(loaded < prepared);
+  CHECK(unloaded > loaded);
+  CHECK(reloaded < unloaded);
+
+  for (const char* name : {"preparation", "load_1_40kPa", "unload_1_10kPa", "load_2_80kPa"}) {
+    INFO(name);
+    CHECK(std::filesystem::file_size(out / ("configuration_" + std::string(name) + ".png")) > 1000);
+    CHECK(std::filesystem::exists(out / ("snapshot_" + std::string(name) + ".h5")));
+  }
+  CHECK(std::filesystem::exists(out / "snapshot_hold_20kPa.h5"));
+  CHECK_FALSE(std::filesystem::exists(out / "configuration_hold_20kPa.png")); // holds are for bender tests
+  CHECK(std::filesystem::file_size(out / "e_log_stress.png") > 1000);
+
+  const auto doc = nlohmann::json::parse(r.out);
+  CHECK(doc["initial_void_ratio"].get<double>() == Approx(prepared).epsilon(1e-9));
+  REQUIRE(doc["fits"].size() == 3);
+  CHECK(doc["fits"][0]["index"] == "Cc");
+  CHECK(doc["fits"][1]["index"] == "Cs");
+  CHECK(doc["fits"][2]["index"] == "Cc");
+  CHECK(doc["milestones"].size() == 5);
+  // Nothing left under a temporary name.
+  for (const auto& entry : std::filesystem::directory_iterator(out)) {
+    INFO(entry.path());
+    CHECK(entry.path().filename().string().find("tmp") == std::string::npos);
+    CHECK(entry.path().filename().string().find("partial") == std::string::npos);
+  }
+}
+
+TEST_CASE("compress with a bad scene exits 1 naming file and line and writes nothing", "[cli][compress]") {
+  const ScratchFolder scratch("compress-bad");
+  {
+    std::ifstream good(reduced_scene);
+    std::stringstream text;
+    text << good.rdbuf();
+    std::string scene = text.str();
+    const auto at = scene.find("wall_step_m");
+    REQUIRE(at != std::string::npos);
+    scene.replace(at, 11, "wall_stp_m");
+    std::ofstream(scratch / "typo.toml") << scene;
+  }
+  const auto out = scratch / "out";
+  const CliResult r = run_cli("compress " + in_quotes(scratch / "typo.toml") + " --output " + in_quotes(out));
+  CHECK(r.exit_code == 1);
+  INFO(r.err);
+  CHECK(r.err.find("typo.toml:39:1: oedometer.wall_stp_m: unknown key (oedometer takes wall_step_m") !=
+        std::string::npos);
+  CHECK_FALSE(std::filesystem::exists(out));
+}
