@@ -12,12 +12,6 @@
 namespace benderlab::dem {
 namespace {
 
-template <int D> double largest_radius(const Particles<D>& particles) {
-  double r = 0.0;
-  for (double ri : particles.radius) r = std::max(r, ri);
-  return r;
-}
-
 bool same_rod(std::int32_t a, std::int32_t b) { return a == b && a != no_rod; }
 
 // The history of pairs present in both lists moves to the new list; new pairs start unloaded.
@@ -51,7 +45,7 @@ void build_neighbour_list(const Box<D>& box, const Particles<D>& particles,
                           const NeighbourSearchSettings& settings, NeighbourList<D>& list) {
   const std::size_t n = particles.size();
   const double reach = settings.interaction_range_m + settings.skin_m;
-  const double cutoff = 2.0 * largest_radius(particles) + reach;
+  const double cutoff = 2.0 * particles.largest_radius() + reach;
   const Vec<D> length = box.length_m();
   for (int a = 0; a < D; ++a) {
     if (box.periodic[static_cast<std::size_t>(a)] && length[a] < 2.0 * cutoff) {

@@ -4,6 +4,7 @@
 
 #include "benderlab/dem/collision.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -54,6 +55,12 @@ template <int D> std::size_t Particles<D>::add(const SphereSpec<D>& sphere) {
   rod.push_back(sphere.rod);
   charge.push_back(sphere.charge);
   return index;
+}
+
+template <int D> double Particles<D>::largest_radius() const {
+  double r = 0.0;
+  for (double ri : radius) r = std::max(r, ri);
+  return r;
 }
 
 template struct Particles<2>;

@@ -207,12 +207,8 @@ StageReport move_top_wall_to_stress(System<2>& system, const OneDimensionalSetti
   require_finite(settings.target_stress_pa, stage, "target stress", "Pa", false);
   require_positive_count(settings.max_steps, stage, "max steps");
   require_positive_count(settings.progress_interval_steps, stage, "progress interval");
-  // The stress that must pass the target: both walls' when loading (the lower), both when
-  // unloading (the higher), so the load has crossed the specimen and not only its top layer.
   const auto controlled = [&] {
-    const double top = vertical_stress_pa(system);
-    const double bottom = bottom_stress_pa(system);
-    return loading ? std::min(top, bottom) : std::max(top, bottom);
+    return controlled_stress_pa(vertical_stress_pa(system), bottom_stress_pa(system), loading);
   };
   const char* which = loading ? "the lower" : "the higher";
   const double start = controlled();

@@ -15,10 +15,6 @@
 namespace benderlab::dem {
 namespace {
 
-template <int D> double largest_radius(const Particles<D>& p) {
-  return *std::max_element(p.radius.begin(), p.radius.end());
-}
-
 template <int D> void require_sizes(const Particles<D>& p) {
   const std::size_t n = p.size();
   const bool consistent = p.velocity.size() == n && p.force.size() == n && p.angular_velocity.size() == n &&
@@ -69,7 +65,7 @@ System<D>::System(SceneState<D> state, SystemSettings settings)
                                 {&p, sphere_features_, wall_features_, !state_.walls.empty(), !state_.bonds.empty()},
                                 settings_.time_step_s, settings_.time_step_fraction);
   search_.interaction_range_m = sphere_features_.charges ? p.coulomb.range_m : 0.0;
-  search_.skin_m = settings_.skin_m > 0.0 ? settings_.skin_m : 0.2 * largest_radius(state_.particles);
+  search_.skin_m = settings_.skin_m > 0.0 ? settings_.skin_m : 0.2 * state_.particles.largest_radius();
   search_.keep_tangential_history = sphere_features_.tangential;
   search_.keep_rolling_history = sphere_features_.rolling;
   const std::size_t bonds = state_.bonds.size();

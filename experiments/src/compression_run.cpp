@@ -74,11 +74,9 @@ private:
   std::vector<CompressionRecord>& records_;
 };
 
-// The stress a 1-D stage compares with its target (dem/stages.hpp): loading waits for the lower
-// of the top and bottom wall stresses, unloading for the higher.
+// The stress a 1-D stage compared with its target, for a record.
 double controlled_stress_pa(const CompressionRecord& r, LegDirection direction) {
-  return direction == LegDirection::load ? std::min(r.top_stress_pa, r.bottom_stress_pa)
-                                         : std::max(r.top_stress_pa, r.bottom_stress_pa);
+  return dem::controlled_stress_pa(r.top_stress_pa, r.bottom_stress_pa, direction == LegDirection::load);
 }
 
 // Records [first, last] of one leg, the first being where it started.

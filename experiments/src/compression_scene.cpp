@@ -2,8 +2,6 @@
 
 #include "scene_tables.hpp"
 
-#include <fstream>
-#include <sstream>
 #include <stdexcept>
 
 namespace benderlab::experiments {
@@ -143,11 +141,7 @@ CompressionScene parse_compression_scene(std::string_view text, const std::files
 }
 
 CompressionScene load_compression_scene(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw SceneError(file.string() + ": cannot open the scene file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_compression_scene(text.str(), file);
+  return parse_compression_scene(read_scene_file(file), file);
 }
 
 } // namespace benderlab::experiments

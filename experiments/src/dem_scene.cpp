@@ -5,8 +5,6 @@
 #include "benderlab/dem/rods.hpp"
 
 #include <cmath>
-#include <fstream>
-#include <sstream>
 #include <stdexcept>
 
 namespace benderlab::experiments {
@@ -210,11 +208,7 @@ DemScene parse_dem_scene(std::string_view text, const std::filesystem::path& fil
 }
 
 DemScene load_dem_scene(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw SceneError(file.string() + ": cannot open the scene file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_dem_scene(text.str(), file);
+  return parse_dem_scene(read_scene_file(file), file);
 }
 
 } // namespace benderlab::experiments

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <sstream>
 #include <stdexcept>
 #include <utility>
@@ -32,6 +33,14 @@ std::string location(const std::string& file, const toml::source_region& where) 
 }
 
 } // namespace
+
+std::string read_scene_file(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw SceneError(file.string() + ": cannot open the scene file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
 
 std::shared_ptr<const TomlDocument> parse_toml(std::string_view text, const std::filesystem::path& file) {
   auto document = std::make_shared<TomlDocument>();

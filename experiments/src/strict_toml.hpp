@@ -30,6 +30,9 @@ struct TomlDocument {
 };
 
 // Throws SceneError with the parser's line and column for a syntax error.
+// The whole text of a scene file; throws SceneError naming the file when it cannot be read.
+std::string read_scene_file(const std::filesystem::path& file);
+
 std::shared_ptr<const TomlDocument> parse_toml(std::string_view text, const std::filesystem::path& file);
 
 class StrictTable {

@@ -34,6 +34,7 @@ template <int D> struct Particles {
   std::vector<std::int8_t> charge;
 
   std::size_t size() const { return position.size(); }
+  double largest_radius() const; // m, 0 without spheres
   // Throws std::invalid_argument naming the sphere when radius, density or charge is invalid.
   std::size_t add(const SphereSpec<D>& sphere);
 };

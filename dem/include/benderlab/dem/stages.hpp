@@ -28,6 +28,7 @@
 // - Every stage has a step cap; reaching it throws StageError (with the report so far).
 #include "benderlab/dem/system.hpp"
 
+#include <algorithm>
 #include <cstdint>
 #include <functional>
 #include <stdexcept>
@@ -89,6 +90,12 @@ struct OneDimensionalSettings {
 };
 
 // Progress estimate: the interactions per rod over the transition value.
+// The stress a 1-D stage compares with its target: the lower of the top and bottom wall stresses
+// when loading, the higher when unloading, so the load has crossed the whole specimen.
+inline double controlled_stress_pa(double top_pa, double bottom_pa, bool loading) {
+  return loading ? std::min(top_pa, bottom_pa) : std::max(top_pa, bottom_pa);
+}
+
 StageReport compress_isotropically(System<2>& system, const IsotropicCompressionSettings& settings,
                                    const StageProgress& progress = {});
 
