@@ -15,6 +15,7 @@ endif()
 # OpenMP threads that spin while they wait starve each other when ctest runs programs side by side
 # on few cores; passive waiting keeps the multi-threaded DEM tests quick there.
 set(dem_environment "OMP_WAIT_POLICY=passive")
+set(waves_environment "OMP_WAIT_POLICY=passive")
 
 # One test program per module, from tests/<module>/*.cpp, each TEST_CASE a ctest test, run with
 # the environment `${module}_environment` when set, else the sanitizer one.
@@ -36,7 +37,7 @@ endfunction()
 benderlab_add_test_program(signal benderlab::signal)
 benderlab_add_test_program(models benderlab::models)
 benderlab_add_test_program(dem benderlab::dem)
-benderlab_add_test_program(waves benderlab::waves Eigen3::Eigen)
+benderlab_add_test_program(waves benderlab::waves benderlab::dem Eigen3::Eigen)
 if(TARGET benderlab::experiments)
   benderlab_add_test_program(experiments benderlab::experiments benderlab::dem)
 endif()

@@ -1,0 +1,189 @@
+#include "benderlab/waves/bender_test.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <stdexcept>
+#include <string>
+#include <unordered_set>
+
+namespace benderlab::waves {
+namespace {
+
+using Ids = std::vector<std::uint32_t>;
+
+void check_layer(const Ids& spheres, std::size_t sphere_count, const std::string& what) {
+  if (spheres.empty()) throw std::invalid_argument(what + " has no sphere");
+  for (std::uint32_t i : spheres) {
+    if (i >= sphere_count)
+      throw std::invalid_argument(what + ": sphere " + std::to_string(i) + " does not exist (the scene has " +
+                                  std::to_string(sphere_count) + ")");
+  }
+}
+
+void check(const dem::SceneState<2>& state, const BenderTestSettings& s) {
+  validate(s.pulse);
+  if (!(s.duration_s > 0.0) || !std::isfinite(s.duration_s))
+    throw std::invalid_argument("bender test duration must be finite and > 0 s, got " + std::to_string(s.duration_s));
+  if (s.samples_per_period < 20)
+    throw std::invalid_argument("bender test samples per period must be >= 20, got " +
+                                std::to_string(s.samples_per_period));
+  const std::size_t n = state.particles.size();
+  check_layer(s.transmitter, n, "transmitter");
+  if (s.receivers.empty()) throw std::invalid_argument("bender test needs at least one receiver");
+  const std::unordered_set<std::uint32_t> driven(s.transmitter.begin(), s.transmitter.end());
+  for (const Receiver& r : s.receivers) {
+    check_layer(r.spheres, n, "receiver '" + r.name + "'");
+    for (std::uint32_t i : r.spheres) {
+      if (driven.count(i))
+        throw std::invalid_argument("receiver '" + r.name + "': sphere " + std::to_string(i) + " is also driven");
+    }
+  }
+  if (s.force_wall && *s.force_wall >= state.walls.size())
+    throw std::invalid_argument("bender test force wall " + std::to_string(*s.force_wall) + " does not exist");
+}
+
+double mean_height_m(const dem::Particles<2>& p, const Ids& spheres) {
+  double sum = 0.0;
+  for (std::uint32_t i : spheres) sum += p.position[i].y();
+  return sum / static_cast<double>(spheres.size());
+}
+
+// Displacement along `axis` from the start position, nearest periodic image.
+double displacement_m(const dem::Box<2>& box, int axis, double now, double start) {
+  double d = now - start;
+  if (box.periodic[static_cast<std::size_t>(axis)]) {
+    const double length = box.upper_m[axis] - box.lower_m[axis];
+    d -= length * std::round(d / length);
+  }
+  return d;
+}
+
+// One run's channels in trace order: receiver displacements, receiver velocities, wall force.
+struct Recording {
+  std::vector<std::vector<double>> displacement_m; // per receiver
+  std::vector<std::vector<double>> velocity_m_s;
+  std::vector<double> wall_force_n;
+};
+
+Recording run_once(const dem::SceneState<2>& state, const dem::SystemSettings& system_settings,
+                   const BenderTestSettings& s, bool with_pulse, std::uint64_t steps, std::uint64_t per_sample,
+                   const std::function<void(std::uint64_t)>& on_step) {
+  dem::System<2> system(state, system_settings);
+  const int axis = static_cast<int>(s.axis);
+  dem::Particles<2>& p = system.mutable_particles();
+  for (std::uint32_t i : s.transmitter) {
+    p.inverse_mass[i] = 0.0;
+    p.inverse_inertia[i] = 0.0;
+    p.velocity[i].setZero();
+    p.angular_velocity[i] = 0.0;
+  }
+  const auto start = p.position; // copy: receivers' reference positions
+  const double dt = system.time_step_s();
+  const double t_begin = system.time_s();
+  Recording rec;
+  rec.displacement_m.resize(s.receivers.size());
+  rec.velocity_m_s.resize(s.receivers.size());
+  const auto sample = [&] {
+    const dem::Particles<2>& q = system.particles();
+    for (std::size_t r = 0; r < s.receivers.size(); ++r) {
+      double u = 0.0, v = 0.0;
+      for (std::uint32_t i : s.receivers[r].spheres) {
+        u += displacement_m(system.box(), axis, q.position[i][axis], start[i][axis]);
+        v += q.velocity[i][axis];
+      }
+      const auto count = static_cast<double>(s.receivers[r].spheres.size());
+      rec.displacement_m[r].push_back(u / count);
+      rec.velocity_m_s[r].push_back(v / count);
+    }
+    if (s.force_wall) rec.wall_force_n.push_back(system.walls()[*s.force_wall].force_n[axis]);
+  };
+  sample();
+  for (std::uint64_t k = 0; k < steps; ++k) {
+    if (with_pulse) {
+      const double t = system.time_s() - t_begin;
+      const double v = (pulse_displacement_m(s.pulse, t + dt) - pulse_displacement_m(s.pulse, t)) / dt;
+      for (std::uint32_t i : s.transmitter) system.mutable_particles().velocity[i][axis] = v;
+    }
+    system.step();
+    if ((k + 1) % per_sample == 0) sample();
+    on_step(k + 1);
+  }
+  return rec;
+}
+
+double peak_strain(const std::vector<double>& input, const Recording& rec, const std::vector<double>& distance) {
+  // Layers in order of height, the transmitter first at distance 0.
+  std::vector<std::size_t> order(distance.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return distance[a] < distance[b]; });
+  double peak = 0.0;
+  for (std::size_t t = 0; t < input.size(); ++t) {
+    double below_u = input[t], below_z = 0.0;
+    for (std::size_t r : order) {
+      const double u = rec.displacement_m[r][t];
+      if (distance[r] > below_z) peak = std::max(peak, std::abs(u - below_u) / (distance[r] - below_z));
+      below_u = u;
+      below_z = distance[r];
+    }
+  }
+  return peak;
+}
+
+} // namespace
+
+VirtualShot run_bender_test(const dem::SceneState<2>& state, const dem::SystemSettings& system_settings,
+                            const BenderTestSettings& s, const BenderProgress& progress) {
+  check(state, s);
+  const double base = mean_height_m(state.particles, s.transmitter);
+  std::vector<double> distance;
+  for (const Receiver& r : s.receivers) {
+    distance.push_back(mean_height_m(state.particles, r.spheres) - base);
+    if (!(distance.back() > 0.0))
+      throw std::invalid_argument("receiver '" + r.name + "' is not above the transmitter (mean height " +
+                                  std::to_string(distance.back()) + " m above it)");
+  }
+  // The time step comes from the scene; a throw-away system chooses it the same way the runs do.
+  const double dt = dem::System<2>(state, system_settings).time_step_s();
+  const double sample_interval = 1.0 / (s.pulse.frequency_hz * s.samples_per_period);
+  const auto per_sample = std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::floor(sample_interval / dt)));
+  const auto steps = static_cast<std::uint64_t>(std::ceil(s.duration_s / dt / static_cast<double>(per_sample))) * per_sample;
+
+  const int runs = s.subtract_quiet_run ? 2 : 1;
+  const std::uint64_t report_every = std::max<std::uint64_t>(1, steps / 200);
+  const auto on_step_of = [&](int run) {
+    return [&, run](std::uint64_t k) {
+      if (progress && (k % report_every == 0 || k == steps))
+        progress((static_cast<double>(run) * steps + static_cast<double>(k)) / (runs * static_cast<double>(steps)));
+    };
+  };
+  Recording rec = run_once(state, system_settings, s, true, steps, per_sample, on_step_of(0));
+  if (s.subtract_quiet_run) {
+    const Recording quiet = run_once(state, system_settings, s, false, steps, per_sample, on_step_of(1));
+    for (std::size_t r = 0; r < rec.displacement_m.size(); ++r) {
+      for (std::size_t t = 0; t < rec.displacement_m[r].size(); ++t) {
+        rec.displacement_m[r][t] -= quiet.displacement_m[r][t];
+        rec.velocity_m_s[r][t] -= quiet.velocity_m_s[r][t];
+      }
+    }
+    for (std::size_t t = 0; t < rec.wall_force_n.size(); ++t) rec.wall_force_n[t] -= quiet.wall_force_n[t];
+  }
+
+  const double trace_dt = static_cast<double>(per_sample) * dt;
+  std::vector<double> input(rec.displacement_m.front().size());
+  for (std::size_t t = 0; t < input.size(); ++t) input[t] = pulse_displacement_m(s.pulse, t * trace_dt);
+  const double strain = peak_strain(input, rec, distance);
+
+  std::vector<signal::Channel> channels{{"input", "m", input}};
+  for (std::size_t r = 0; r < s.receivers.size(); ++r) channels.push_back({s.receivers[r].name, "m", rec.displacement_m[r]});
+  for (std::size_t r = 0; r < s.receivers.size(); ++r)
+    channels.push_back({s.receivers[r].name + "_velocity", "m/s", rec.velocity_m_s[r]});
+  if (s.force_wall) channels.push_back({"wall_force", "N", rec.wall_force_n});
+  signal::SourceInfo source;
+  source.vendor = "virtual";
+  source.model = "benderlab DEM";
+  source.trigger_time_s = 0.0;
+  return VirtualShot{signal::Trace(0.0, trace_dt, std::move(channels), source), distance, strain, dt, steps, per_sample};
+}
+
+} // namespace benderlab::waves
