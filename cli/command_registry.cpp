@@ -10,6 +10,7 @@ Command inspect_command();
 Command unsat_command();
 Command dem_command();
 Command compress_command();
+Command bender_command();
 
 const std::vector<Command>& all_commands() {
   static const std::vector<Command> commands = {
@@ -20,6 +21,7 @@ const std::vector<Command>& all_commands() {
       unsat_command(),
       dem_command(),
       compress_command(),
+      bender_command(),
   };
   return commands;
 }

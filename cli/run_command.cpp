@@ -1,99 +1,107 @@
-// benderlab run: the main job. The DEM engine and the virtual bender test are not built yet
-// (issues dem/ and waves/), so this analyses a built-in synthetic bender shot of known travel
-// time with the same signal pipeline that real and virtual traces go through, and says so.
-#include "analysis_report.hpp"
+// benderlab run: the main job, a virtual bender-element test on a built-in scene (issue #6).
+//   --scene clay (default): a small clay specimen (built_in_clay_scene.cpp) is prepared and loaded
+//     to 20 kPa in memory, relaxed, and tested (a probe run, then the reported one);
+//   --scene square-lattice | hexagonal-lattice: the regular lattices whose Vs is known
+//     analytically (docs/lattice-waves.md), in about a second.
+#include "built_in_clay_scene.hpp"
 #include "command.hpp"
-#include "shot_plot.hpp"
+#include "progress_bar.hpp"
+#include "specimen_test_spec.hpp"
 
-#include "benderlab/signal/shot_analysis.hpp"
-#include "benderlab/signal/synthetic_shot.hpp"
+#include "benderlab/experiments/compression_run.hpp"
+#include "benderlab/experiments/compression_scene.hpp"
+#include "benderlab/waves/lattice_bender_test.hpp"
+#include "benderlab/waves/mean_field_stiffness.hpp"
 
 #include <fmt/core.h>
-#include <nlohmann/json.hpp>
 
-#include <iostream>
+#include <cmath>
+#include <map>
 #include <memory>
+#include <optional>
 
 namespace benderlab::cli {
 namespace {
 
-constexpr const char* stand_in_note =
-    "benderlab run: the DEM virtual bender-element test is not available yet (issues dem/ and "
-    "waves/); analysing the built-in SYNTHETIC shot instead";
-
 struct RunArgs {
+  std::string scene = "clay";
+  std::string output = "benderlab-run";
   bool json = false;
-  std::string plot;
+  waves::SpecimenBenderSettings settings;
 };
 
-// The built-in shot: a 5 kHz one-period sine (the thesis' drive) through 0.1 m of soil with
-// Vs = 200 m/s (travel time 0.5 ms), Q = 30 attenuation, 30 dB receiver SNR, sampled at 1 MHz.
-struct BuiltInShot {
-  double length_m = 0.1;
-  double vs_m_s = 200.0;
-  double density_kg_m3 = 1800.0;
-  double frequency_hz = 5e3;
-};
-
-signal::Trace built_in_trace(const BuiltInShot& b) {
-  signal::SyntheticShotOptions o;
-  o.pulse.frequency_hz = b.frequency_hz;
-  o.path.travel_time_s = b.length_m / b.vs_m_s;
-  o.path.quality_factor = 30.0;
-  o.snr_db = 30.0;
-  o.t0_s = -0.5e-3;
-  o.samples = 3000;
-  return signal::synthetic_shot(o);
+VirtualTestSpec clay_spec(const RunArgs& a) {
+  const experiments::CompressionScene scene =
+      experiments::parse_compression_scene(built_in_clay_scene_toml(), "built-in clay scene");
+  std::optional<dem::SceneState<2>> loaded;
+  std::unique_ptr<ProgressBar> bar;
+  std::string stage;
+  std::size_t shown = 0;
+  experiments::run_compression(
+      scene,
+      [&](const std::string& s, double f) {
+        if (s != stage) {
+          if (bar) bar->finish();
+          bar = std::make_unique<ProgressBar>(s, 100), stage = s, shown = 0;
+        }
+        const auto now = static_cast<std::size_t>(std::floor(100.0 * f));
+        if (now > shown) bar->advance(now - shown), shown = now;
+      },
+      [&](const experiments::Milestone& m, const dem::System<2>& system) {
+        if (m.kind == experiments::MilestoneKind::load_end) loaded = system.state();
+      });
+  if (bar) bar->finish();
+  dem::System<2> specimen(*loaded, scene.system);
+  relax_for_test(specimen);
+  return specimen_test_spec(scene.title, specimen, scene.system, a.settings);
 }
 
-int run(const RunArgs& args) {
-  std::cerr << stand_in_note << "\n";
-  const BuiltInShot b;
-  const signal::Trace trace = built_in_trace(b);
-  signal::AnalysisSettings s;
-  s.travel_length_m = b.length_m;
-  s.density_kg_m3 = b.density_kg_m3;
-  s.input_frequency_hz = b.frequency_hz;
-  s.processing.filter = signal::thesis_lowpass(b.frequency_hz);
-  const signal::ShotAnalysis a = signal::analyse_shot(trace, s);
-  if (!args.plot.empty())
-    write_shot_plot({"built-in synthetic shot", &trace, &a.processed, "input", "output", pick_marks(a)}, args.plot);
+VirtualTestSpec lattice_spec(waves::LatticeKind kind, const std::string& name) {
+  waves::LatticeSettings settings;
+  settings.kind = kind;
+  settings.columns = 4;
+  settings.contact.normal_stiffness_n_m = 1e3; // thesis Table 3.1, no damping, no rolling spring
+  settings.contact.tangential_stiffness_n_m = 2.0 / 7.0 * 1e3;
+  settings.contact.friction_coefficient = 0.5;
+  const waves::LatticeBenderPlan plan = waves::plan_lattice_bender_test(settings);
+  VirtualTestSpec spec;
+  spec.title = name;
+  spec.state = plan.lattice.state;
+  spec.test = plan.test;
+  spec.travel_length_m = plan.travel_length_m;
+  spec.bulk_density_kg_m3 = plan.density_kg_m3;
+  spec.cutoff_frequency_hz = plan.cutoff_frequency_hz;
+  spec.theory_vs_m_s = plan.theory_vs_m_s;
+  const dem::System<2> system(plan.lattice.state, {});
+  const double area = system.box().length_m().prod();
+  spec.static_shear_modulus_pa = waves::mean_field_shear_stiffness(system, area, 2.0 * settings.radius_m).shear_modulus_pa;
+  spec.notes = {fmt::format("{} x 160 spheres (R = 0.5 um, 2605 kg/m3, kn = 1e3 N/m, kt = 2/7 kn), periodic along x, "
+                            "contacts preloaded by 1e-3 R; row 0 driven, receivers at rows 30, 60, 90 and 120 ('output')",
+                            settings.columns),
+                "pulse: one sine cycle for L/lambda = 4 at the analytic long-wave speed, strain 1e-6; the run ends before "
+                "the echo from the top wall returns"};
+  return spec;
+}
 
-  if (args.json) {
-    nlohmann::ordered_json doc = shot_json("built-in synthetic shot", a);
-    doc["scene"] = {{"kind", "synthetic"},
-                    {"note", stand_in_note},
-                    {"true_vs_m_s", b.vs_m_s},
-                    {"true_g0_pa", b.density_kg_m3 * b.vs_m_s * b.vs_m_s}};
-    std::cout << doc.dump(2) << "\n";
-    return 0;
-  }
-  fmt::print("Synthetic bender shot: L = {} m, true Vs = {} m/s, rho = {} kg/m3 (true G0 = {:.4g} MPa)\n",
-             b.length_m, b.vs_m_s, b.density_kg_m3, b.density_kg_m3 * b.vs_m_s * b.vs_m_s / 1e6);
-  for (const auto& n : a.notes) fmt::print("  {}\n", n);
-  for (const auto& m : a.methods)
-    fmt::print("  {:<30} t = {:>9.4f} ms  Vs = {:>7.2f} m/s  G0 = {:>7.2f} MPa\n", m.pick.method,
-               1e3 * m.travel_time_s, m.vs_m_s, m.g0_pa / 1e6);
-  fmt::print("  median Vs {:.2f} m/s, G0 {:.2f} MPa, spread across methods {:.2g} %\n", a.median_vs_m_s,
-             a.median_g0_pa / 1e6, a.method_spread_percent);
-  fmt::print("  L/lambda {:.3g} at the input frequency, {:.3g} at the received one; receiver SNR {:.3g} dB\n",
-             a.l_over_lambda_input, a.l_over_lambda_received, a.receiver_snr_db);
-  if (!a.flags.empty()) {
-    std::string flags;
-    for (const auto& f : a.flags) flags += " " + f;
-    fmt::print("  flags:{}\n", flags);
-  }
-  return 0;
+int run(const RunArgs& a) {
+  const std::map<std::string, waves::LatticeKind> lattices{{"square-lattice", waves::LatticeKind::square},
+                                                          {"hexagonal-lattice", waves::LatticeKind::hexagonal}};
+  if (a.scene == "clay") return run_virtual_test(clay_spec(a), {a.output, a.json});
+  return run_virtual_test(lattice_spec(lattices.at(a.scene), a.scene), {a.output, a.json});
 }
 
 } // namespace
 
 Command run_command() {
-  return {"run", "Run the default virtual bender-element test (for now: a built-in synthetic shot)",
+  return {"run", "Run the default virtual bender-element test on a built-in scene (Vs, G0 by method, plots)",
           [](CLI::App& sub) -> Action {
             auto a = std::make_shared<RunArgs>();
+            sub.add_option("--scene", a->scene, "Built-in scene")
+                ->capture_default_str()
+                ->check(CLI::IsMember({"clay", "square-lattice", "hexagonal-lattice"}));
+            sub.add_option("--output", a->output, "Folder for shot.csv, shot.png, arrivals.png")->capture_default_str();
             sub.add_flag("--json", a->json, "Print one JSON object on stdout");
-            sub.add_option("--plot", a->plot, "Write a PNG of the shot with every pick marked");
+            add_specimen_test_options(sub, a->settings);
             return [a] { return run(*a); };
           }};
 }

@@ -5,7 +5,7 @@
 
 #include "lattice_scenes.hpp"
 
-#include "benderlab/waves/lattice_theory.hpp"
+#include "benderlab/waves/lattice_bender_test.hpp"
 #include "benderlab/waves/virtual_shot_analysis.hpp"
 
 #include <cmath>
@@ -23,34 +23,23 @@ struct LatticeRun {
   VirtualShotAnalysis analysis;
 };
 
-// Receivers at rows 30, 60, 90, 120 of 160; the pulse's wavelength is a quarter of the distance to
-// the last one, and the run stops before the wave reflected at the top wall comes back to it.
 LatticeRun shear_pulse_through(LatticeKind kind) {
-  const LatticeSettings settings = test::clay_lattice(kind, 160);
-  const Lattice lattice = build_lattice(settings);
-  const ShearWaveModel model = shear_wave_model(settings);
+  const LatticeBenderPlan plan = plan_lattice_bender_test(test::clay_lattice(kind, 160));
   LatticeRun run;
-  run.analytic_vs = long_wave_shear_speed(model);
-  const double far = 120 * lattice.row_spacing_m;
-  run.l_over_lambda = 4.0;
-  const double frequency = run.l_over_lambda * run.analytic_vs / far;
-  run.frequency_over_cutoff = frequency / acoustic_cutoff_hz(model);
-
-  BenderTestSettings test;
-  test.pulse.frequency_hz = frequency;
-  test.pulse.amplitude_m = 1e-6 * (run.analytic_vs / frequency) / (2.0 * M_PI); // strain ~1e-6
-  test.transmitter = lattice.rows.front();
-  test.receivers = test::row_receivers(lattice, {30, 60, 90, 120});
-  test.duration_s = 170 * lattice.row_spacing_m / run.analytic_vs;
-  const VirtualShot shot = run_bender_test(lattice.state, {}, test);
-  const double density = 2605.0; // unused by the speeds
-  run.analysis = analyse_virtual_shot(shot, test.receivers, virtual_analysis_settings(density, frequency));
+  run.analytic_vs = plan.theory_vs_m_s;
+  run.frequency_over_cutoff = plan.test.pulse.frequency_hz / plan.cutoff_frequency_hz;
+  const VirtualShot shot = run_bender_test(plan.lattice.state, {}, plan.test);
+  run.analysis = analyse_virtual_shot(shot, plan.test.receivers,
+                                      virtual_analysis_settings(plan.density_kg_m3, plan.test.pulse.frequency_hz));
+  // L / lambda at the last receiver, from the analytic speed.
+  run.l_over_lambda = plan.travel_length_m * plan.test.pulse.frequency_hz / plan.theory_vs_m_s;
   return run;
 }
 
 void check_speeds(const LatticeRun& run) {
   INFO("analytic long-wave Vs " << run.analytic_vs << " m/s, f / f_cutoff " << run.frequency_over_cutoff);
   CHECK(run.frequency_over_cutoff < 0.2);
+  CHECK(run.l_over_lambda >= 3.33);
   std::map<std::string, double> vs;
   for (const ArrivalFit& f : run.analysis.fits) {
     vs[f.method] = f.vs_m_s;

@@ -1,0 +1,45 @@
+// benderlab bender SNAPSHOT.h5 --output DIR: the virtual bender-element test on a compressed
+// specimen, e.g. a hold point written by `benderlab compress` (issue #6).
+#include "command.hpp"
+#include "specimen_test_spec.hpp"
+
+#include "benderlab/dem/snapshot.hpp"
+
+#include <memory>
+
+namespace benderlab::cli {
+namespace {
+
+struct BenderArgs {
+  std::string snapshot;
+  std::string output = "bender-test";
+  bool json = false;
+  waves::SpecimenBenderSettings settings;
+};
+
+int run_bender(const BenderArgs& a) {
+  const int dimension = dem::snapshot_dimension(a.snapshot);
+  if (dimension != 2)
+    throw UsageError("bender: " + a.snapshot + " holds a 3-D run; the virtual bender test needs a pseudo-2-D specimen");
+  const dem::Snapshot<2> s = dem::read_snapshot<2>(a.snapshot);
+  dem::System<2> specimen(s.state, s.settings);
+  relax_for_test(specimen);
+  return run_virtual_test(specimen_test_spec(a.snapshot, specimen, s.settings, a.settings), {a.output, a.json});
+}
+
+} // namespace
+
+Command bender_command() {
+  return {"bender", "Virtual bender-element test on a compressed specimen snapshot (Vs, G0 by method)",
+          [](CLI::App& sub) -> Action {
+            auto a = std::make_shared<BenderArgs>();
+            sub.add_option("snapshot", a->snapshot, "Pseudo-2-D specimen snapshot (HDF5), e.g. from compress")
+                ->required()->check(CLI::ExistingFile);
+            sub.add_option("--output", a->output, "Folder for shot.csv, shot.png, arrivals.png")->capture_default_str();
+            sub.add_flag("--json", a->json, "Print one JSON object on stdout");
+            add_specimen_test_options(sub, a->settings);
+            return [a] { return run_bender(*a); };
+          }};
+}
+
+} // namespace benderlab::cli

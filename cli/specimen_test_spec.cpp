@@ -1,0 +1,74 @@
+#include "specimen_test_spec.hpp"
+
+#include "benderlab/dem/measurements.hpp"
+#include "benderlab/dem/specimen.hpp"
+#include "benderlab/dem/stages.hpp"
+
+#include <fmt/core.h>
+
+namespace benderlab::cli {
+
+void relax_for_test(dem::System<2>& specimen) {
+  for (std::size_t w = 0; w < specimen.walls().size(); ++w) specimen.wall(w).motion = {};
+  const dem::StageReport r = dem::relax(specimen, {});
+  fmt::print(stderr, "relaxed before the test: {} steps, {}\n", r.steps, r.why);
+}
+
+VirtualTestSpec specimen_test_spec(const std::string& title, const dem::System<2>& specimen,
+                                   const dem::SystemSettings& system, const waves::SpecimenBenderSettings& settings) {
+  const waves::SpecimenBenderPlan plan = waves::plan_specimen_bender_test(specimen, settings);
+  VirtualTestSpec spec;
+  spec.title = title;
+  spec.state = plan.state;
+  spec.system = system;
+  spec.test = plan.test;
+  spec.travel_length_m = plan.travel_length_m;
+  spec.bulk_density_kg_m3 = plan.bulk_density_kg_m3;
+  spec.static_shear_modulus_pa = plan.mean_field.shear_modulus_pa;
+  spec.cutoff_frequency_hz = plan.cutoff_frequency_hz;
+  const double width = dem::box_width_m(specimen);
+  const double t = plan.thickness_m;
+  spec.notes = {
+      fmt::format("specimen {:.4g} x {:.4g} um, {} spheres, void ratio {:.4g}, sigma'z {:.4g} kPa (top) / {:.4g} kPa "
+                  "(bottom)",
+                  1e6 * width, 1e6 * dem::box_height_m(specimen), specimen.particles().size(),
+                  dem::void_ratio(specimen.particles(), dem::box_area_m2(specimen)),
+                  dem::wall_normal_stress(specimen, dem::index_of(dem::BoxWall::top), width, t) / 1e3,
+                  dem::wall_normal_stress(specimen, dem::index_of(dem::BoxWall::bottom), width, t) / 1e3),
+      fmt::format("pseudo-2-D volume: box area x slab thickness 2R = {:.3g} um (stresses, density and G0 per the "
+                  "same slab)",
+                  1e6 * t),
+      fmt::format("transmitter: {} spheres of the rods touching the bottom wall, moved along x; receivers: {} "
+                  "layers up to the top wall ('output' next to it)",
+                  plan.test.transmitter.size(), plan.test.receivers.size()),
+      fmt::format("mean-field (Voigt) Vs estimate {:.4g} m/s ({} mechanical contacts, {} long-range springs) "
+                  "set the probe run's pulse (at most 0.1 of the cut-off)",
+                  plan.vs_estimate_m_s, plan.mean_field.mechanical_contacts, plan.mean_field.long_range_springs),
+      "receiver signals: run with the pulse minus the same run without it (removes the specimen's creep)",
+      "rods are ~10 um long: a wavelength of a few rod lengths makes this a near-field, dispersive test "
+      "(issue #6: taller specimens are not built yet)"};
+  spec.retune = [plan, settings](VirtualTestSpec& tuned, double probe_vs) {
+    waves::SpecimenBenderPlan p = plan;
+    const bool capped = waves::tune_pulse(p, probe_vs, settings.travel_times, settings.max_cutoff_fraction, settings);
+    tuned.test = p.test;
+    tuned.notes.push_back(fmt::format("pulse set from the probe run's median Vs {:.4g} m/s for L/lambda = {:.3g}{}",
+                                      probe_vs, settings.l_over_lambda,
+                                      capped ? fmt::format(", capped at {:.2g} of the cut-off", settings.max_cutoff_fraction)
+                                             : std::string()));
+  };
+  return spec;
+}
+
+void add_specimen_test_options(CLI::App& sub, waves::SpecimenBenderSettings& s) {
+  sub.add_option("--l-over-lambda", s.l_over_lambda, "Target L/lambda at the top receiver")->capture_default_str();
+  sub.add_option("--strain", s.shear_strain, "Target shear strain amplitude")->capture_default_str();
+  sub.add_option("--layers", s.receiver_layers, "Receiver layers between transmitter and top wall")
+      ->capture_default_str()->check(CLI::PositiveNumber);
+  sub.add_option("--cycles", s.cycles, "Sine cycles in the pulse")->capture_default_str()->check(CLI::PositiveNumber);
+  sub.add_option("--travel-times", s.travel_times, "Run length after the pulse, in L / Vs_estimate")
+      ->capture_default_str();
+  sub.add_option("--samples-per-period", s.samples_per_period, "Samples per pulse period (>= 20)")
+      ->capture_default_str();
+}
+
+} // namespace benderlab::cli

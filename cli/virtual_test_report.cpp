@@ -1,0 +1,187 @@
+#include "virtual_test_report.hpp"
+
+#include "analysis_report.hpp"
+#include "progress_bar.hpp"
+#include "shot_plot.hpp"
+#include "xy_plot.hpp"
+
+#include "benderlab/signal/io/trace_csv_writer.hpp"
+#include "benderlab/waves/virtual_shot_analysis.hpp"
+
+#include <fmt/core.h>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <iostream>
+#include <limits>
+#include <stdexcept>
+
+namespace benderlab::cli {
+namespace {
+
+namespace fs = std::filesystem;
+using json = nlohmann::ordered_json;
+constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+
+struct Outcome {
+  waves::VirtualShot shot;
+  waves::VirtualShotAnalysis analysis;
+  double wall_time_s;
+};
+
+Outcome run_and_analyse(const VirtualTestSpec& spec, const std::string& label) {
+  ProgressBar bar(label, 100);
+  std::size_t shown = 0;
+  const auto started = std::chrono::steady_clock::now();
+  waves::VirtualShot shot = waves::run_bender_test(spec.state, spec.system, spec.test, [&](double f) {
+    const auto now = static_cast<std::size_t>(std::floor(100.0 * f));
+    if (now > shown) bar.advance(now - shown), shown = now;
+  });
+  bar.finish();
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  const auto settings = waves::virtual_analysis_settings(spec.bulk_density_kg_m3, spec.test.pulse.frequency_hz);
+  waves::VirtualShotAnalysis analysis = waves::analyse_virtual_shot(shot, spec.test.receivers, settings);
+  return {std::move(shot), std::move(analysis), wall};
+}
+
+const signal::ShotAnalysis& output_analysis(const VirtualTestSpec& spec, const Outcome& o) {
+  for (std::size_t r = 0; r < spec.test.receivers.size(); ++r)
+    if (spec.test.receivers[r].name == "output") return o.analysis.receivers[r];
+  return o.analysis.receivers.back();
+}
+
+void write_arrival_plot(const VirtualTestSpec& spec, const Outcome& o, const fs::path& png) {
+  std::vector<XySeries> series;
+  for (const waves::ArrivalFit& f : o.analysis.fits) {
+    XySeries points{f.method, {}, {}, true};
+    for (std::size_t k = 0; k < f.distance_m.size(); ++k) {
+      points.x.push_back(1e6 * f.distance_m[k]);
+      points.y.push_back(1e6 * f.travel_time_s[k]);
+    }
+    if (!points.x.empty()) series.push_back(std::move(points));
+  }
+  write_xy_plot({spec.title + ": arrival time against distance", "distance above the transmitter (um)",
+                 "travel time (us)", series},
+                png);
+}
+
+json method_json(const signal::MethodResult* direct, const waves::ArrivalFit& fit, double rho) {
+  json j;
+  j["direct"] = {{"travel_time_s", finite_or_null(direct ? direct->travel_time_s : nan)},
+                 {"vs_m_s", finite_or_null(direct ? direct->vs_m_s : nan)},
+                 {"g0_pa", finite_or_null(direct ? direct->g0_pa : nan)}};
+  j["arrival_fit"] = {{"vs_m_s", finite_or_null(fit.vs_m_s)},
+                      {"g0_pa", finite_or_null(rho * fit.vs_m_s * fit.vs_m_s)},
+                      {"offset_s", finite_or_null(fit.offset_s)},
+                      {"receivers", fit.distance_m.size()}};
+  return j;
+}
+
+const signal::MethodResult* find_method(const signal::ShotAnalysis& a, const std::string& name) {
+  for (const auto& m : a.methods)
+    if (m.pick.method == name) return &m;
+  return nullptr;
+}
+
+double median_of(std::vector<double> v) {
+  v.erase(std::remove_if(v.begin(), v.end(), [](double x) { return !std::isfinite(x); }), v.end());
+  if (v.empty()) return nan;
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+} // namespace
+
+int run_virtual_test(const VirtualTestSpec& given, const VirtualTestOutput& out) {
+  VirtualTestSpec spec = given;
+  if (spec.retune) {
+    // The first arrival is the fastest energy and the least disturbed by the reverberation that
+    // follows it in a small specimen; the median of all methods stands in when it is not found.
+    const Outcome probe = run_and_analyse(spec, "probe run");
+    const signal::ShotAnalysis& top = output_analysis(spec, probe);
+    const signal::MethodResult* first = find_method(top, "first_deflection");
+    const double vs = first && std::isfinite(first->vs_m_s) ? first->vs_m_s : top.median_vs_m_s;
+    if (!std::isfinite(vs))
+      throw std::runtime_error("virtual bender test: the probe run found no arrival at the top receiver");
+    spec.retune(spec, vs);
+  }
+  const Outcome o = run_and_analyse(spec, "virtual bender test");
+  const signal::ShotAnalysis& top = output_analysis(spec, o);
+  const double rho = spec.bulk_density_kg_m3;
+  std::vector<double> fitted;
+  for (const auto& f : o.analysis.fits) fitted.push_back(f.vs_m_s);
+  const double median_fit_vs = median_of(fitted);
+  const double dynamic_g0 = rho * median_fit_vs * median_fit_vs;
+  const double f = spec.test.pulse.frequency_hz;
+
+  fs::create_directories(out.directory);
+  const fs::path csv = out.directory / "shot.csv", shot_png = out.directory / "shot.png",
+                 arrivals_png = out.directory / "arrivals.png";
+  signal::io::write_trace_csv(o.shot.trace, csv);
+  write_shot_plot({spec.title, &o.shot.trace, &top.processed, "input", "output", pick_marks(top)}, shot_png);
+  write_arrival_plot(spec, o, arrivals_png);
+
+  if (out.json) {
+    json methods;
+    for (const auto& fit : o.analysis.fits) methods[fit.method] = method_json(find_method(top, fit.method), fit, rho);
+    json doc{{"scene", spec.title},
+             {"travel_length_m", spec.travel_length_m},
+             {"bulk_density_kg_m3", rho},
+             {"pulse", {{"frequency_hz", f}, {"amplitude_m", spec.test.pulse.amplitude_m},
+                        {"cycles", spec.test.pulse.cycles}, {"frequency_over_cutoff", f / spec.cutoff_frequency_hz}}},
+             {"peak_shear_strain", o.shot.peak_shear_strain},
+             {"time_step_s", o.shot.time_step_s},
+             {"steps_per_run", o.shot.steps},
+             {"wall_time_s", o.wall_time_s},
+             {"methods", methods},
+             {"median_arrival_fit_vs_m_s", finite_or_null(median_fit_vs)},
+             {"median_arrival_fit_g0_pa", finite_or_null(dynamic_g0)},
+             {"median_direct_vs_m_s", finite_or_null(top.median_vs_m_s)},
+             {"static_mean_field_g_pa", spec.static_shear_modulus_pa},
+             {"theory_vs_m_s", spec.theory_vs_m_s ? json(*spec.theory_vs_m_s) : json()},
+             {"l_over_lambda", {{"input", finite_or_null(top.l_over_lambda_input)},
+                                {"received", finite_or_null(top.l_over_lambda_received)}}},
+             {"flags", top.flags},
+             {"notes", spec.notes},
+             {"files", {csv.string(), shot_png.string(), arrivals_png.string()}}};
+    std::cout << doc.dump(2) << "\n";
+    return 0;
+  }
+  fmt::print("{}: virtual bender test over L = {:.4g} um, bulk density {:.5g} kg/m3\n", spec.title,
+             1e6 * spec.travel_length_m, rho);
+  for (const auto& n : spec.notes) fmt::print("  {}\n", n);
+  fmt::print("  pulse {} cycle(s) at {:.4g} MHz ({:.3g} of the cut-off {:.4g} MHz), amplitude {:.3g} m, "
+             "peak shear strain {:.2g}\n",
+             spec.test.pulse.cycles, f / 1e6, f / spec.cutoff_frequency_hz, spec.cutoff_frequency_hz / 1e6,
+             spec.test.pulse.amplitude_m, o.shot.peak_shear_strain);
+  fmt::print("  {} steps of {:.4g} s per run{}, {:.1f} s wall time\n", o.shot.steps, o.shot.time_step_s,
+             spec.test.subtract_quiet_run ? " (twice: with and without the pulse)" : "", o.wall_time_s);
+  fmt::print("  {:<30} {:>22} {:>30}\n", "method", "top receiver: Vs, G0", "arrival-vs-distance fit: Vs, G0");
+  for (const auto& fit : o.analysis.fits) {
+    const signal::MethodResult* m = find_method(top, fit.method);
+    fmt::print("  {:<30} {:>8.2f} m/s {:>7.3g} MPa {:>12.2f} m/s {:>7.3g} MPa ({} receivers)\n", fit.method,
+               m ? m->vs_m_s : nan, m ? m->g0_pa / 1e6 : nan, fit.vs_m_s, rho * fit.vs_m_s * fit.vs_m_s / 1e6,
+               fit.distance_m.size());
+  }
+  fmt::print("  median Vs: {:.2f} m/s at the top receiver, {:.2f} m/s from the arrival fits (G0 = {:.4g} MPa)\n",
+             top.median_vs_m_s, median_fit_vs, dynamic_g0 / 1e6);
+  fmt::print("  static mean-field (Voigt) G = {:.4g} MPa: dynamic G0 / static G = {:.3g}\n",
+             spec.static_shear_modulus_pa / 1e6, dynamic_g0 / spec.static_shear_modulus_pa);
+  if (spec.theory_vs_m_s)
+    fmt::print("  analytic long-wave Vs = {:.2f} m/s: arrival fits off by {:+.2f} %\n", *spec.theory_vs_m_s,
+               100.0 * (median_fit_vs / *spec.theory_vs_m_s - 1.0));
+  fmt::print("  L/lambda {:.3g} at the input frequency, {:.3g} at the received one\n", top.l_over_lambda_input,
+             top.l_over_lambda_received);
+  if (!top.flags.empty()) {
+    std::string flags;
+    for (const auto& fl : top.flags) flags += " " + fl;
+    fmt::print("  flags:{}\n", flags);
+  }
+  fmt::print("wrote {}\nwrote {}\nwrote {}\n", csv.string(), shot_png.string(), arrivals_png.string());
+  return 0;
+}
+
+} // namespace benderlab::cli

@@ -1,0 +1,41 @@
+#pragma once
+// The output of a virtual bender-element test, shared by `benderlab run` and `benderlab bender`:
+// runs the planned test with a progress bar, analyses every receiver with every method, fits
+// arrival time against distance, prints Vs and G0 by method (or one JSON object), and writes
+// DIR/shot.csv (a scope-like table `benderlab analyse` reads), DIR/shot.png (input and top
+// receiver with every pick) and DIR/arrivals.png (arrival time against distance per method).
+#include "benderlab/dem/system.hpp"
+#include "benderlab/waves/bender_test.hpp"
+
+#include <filesystem>
+#include <functional>
+#include <optional>
+#include <string>
+
+namespace benderlab::cli {
+
+struct VirtualTestSpec {
+  std::string title;
+  dem::SceneState<2> state;
+  dem::SystemSettings system;
+  waves::BenderTestSettings test;
+  double travel_length_m = 0.0;     // transmitter to the "output" receiver
+  double bulk_density_kg_m3 = 0.0;  // for G0 = rho Vs^2 (pseudo-2-D convention stated in notes)
+  double static_shear_modulus_pa = 0.0; // mean-field (Voigt) G of the contact network
+  double cutoff_frequency_hz = 0.0;
+  std::optional<double> theory_vs_m_s;  // analytic long-wave speed, for lattices
+  std::vector<std::string> notes;       // conventions and choices, printed and in the JSON
+  // When set, the test is run twice: a probe run as specified, then this sets the pulse from the
+  // probe's median Vs at the top receiver (and may add notes) before the run that is reported.
+  std::function<void(VirtualTestSpec& spec, double probe_vs_m_s)> retune;
+};
+
+struct VirtualTestOutput {
+  std::filesystem::path directory;
+  bool json = false;
+};
+
+// Returns the exit code (0). Throws what the run or the writers throw.
+int run_virtual_test(const VirtualTestSpec& spec, const VirtualTestOutput& out);
+
+} // namespace benderlab::cli

@@ -1,0 +1,27 @@
+#pragma once
+// The virtual bender test on a lattice of lattice.hpp, planned from the analytic wave
+// (lattice_theory.hpp): receivers at rows 30, 60, 90 and 120 of 160 ("output" the last), a
+// one-cycle pulse whose wavelength at the long-wave speed gives the target L/lambda at the last
+// receiver, a strain amplitude of 1e-6, and a run that ends before the echo from the top wall
+// returns to the last receiver. Used by the lattice tests and `benderlab run --scene`.
+
+#include "benderlab/waves/bender_test.hpp"
+#include "benderlab/waves/lattice.hpp"
+#include "benderlab/waves/lattice_theory.hpp"
+
+namespace benderlab::waves {
+
+struct LatticeBenderPlan {
+  Lattice lattice;
+  BenderTestSettings test;
+  double travel_length_m = 0.0;     // transmitter row to the "output" row
+  double theory_vs_m_s = 0.0;       // long-wave speed
+  double cutoff_frequency_hz = 0.0; // of the acoustic branch
+  double density_kg_m3 = 0.0;       // sphere mass / (area per sphere x 2R)
+};
+
+// `settings.rows` is set to 160 here. Throws std::invalid_argument for the chain or an L/lambda
+// that is not positive.
+LatticeBenderPlan plan_lattice_bender_test(LatticeSettings settings, double l_over_lambda = 4.0);
+
+} // namespace benderlab::waves
