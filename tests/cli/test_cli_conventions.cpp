@@ -2,6 +2,7 @@
 #include <catch2/catch.hpp>
 
 #include "run_cli.hpp"
+#include "scratch_folder.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -20,7 +21,7 @@ TEST_CASE("the version flag prints the project version and exits 0", "[cli]") {
 TEST_CASE("the help flag lists every registered subcommand", "[cli]") {
   const CliResult r = run_cli("--help");
   CHECK(r.exit_code == 0);
-  for (const char* sub : {"run", "analyse", "filter", "inspect", "unsat", "dem", "compress"}) CHECK(r.out.find(sub) != std::string::npos);
+  for (const char* sub : {"run", "analyse", "filter", "inspect", "unsat", "dem", "compress", "bender"}) CHECK(r.out.find(sub) != std::string::npos);
 }
 
 TEST_CASE("a usage error is one line on stderr and exit code 2", "[cli]") {
@@ -34,7 +35,8 @@ TEST_CASE("a usage error is one line on stderr and exit code 2", "[cli]") {
 }
 
 TEST_CASE("run --json prints exactly one JSON object on stdout", "[cli]") {
-  const CliResult r = run_cli("run --json");
+  const ScratchFolder scratch("run_json");
+  const CliResult r = run_cli("run --scene square-lattice --json --output '" + scratch.path().string() + "'");
   REQUIRE(r.exit_code == 0);
   const auto doc = nlohmann::json::parse(r.out); // throws on anything but one JSON document
   CHECK(doc.is_object());

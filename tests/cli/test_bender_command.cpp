@@ -1,0 +1,80 @@
+// benderlab run and benderlab bender: the virtual bender test from the command line. The lattice
+// scene has an analytic Vs; its scope-like CSV goes back through `benderlab analyse`; a hold point
+// of the reduced compression scene goes through `benderlab bender`.
+#include <catch2/catch.hpp>
+
+#include "run_cli.hpp"
+#include "scratch_folder.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace {
+
+std::string in_quotes(const std::filesystem::path& p) { return "'" + p.string() + "'"; }
+
+std::string exact(double v) {
+  std::ostringstream s;
+  s.precision(17);
+  s << v;
+  return s.str();
+}
+
+} // namespace
+
+TEST_CASE("run on the hexagonal lattice gives the analytic Vs and a CSV that analyse reads", "[cli][bender]") {
+  const ScratchFolder scratch("run_lattice");
+  const CliResult r = run_cli("run --scene hexagonal-lattice --json --output " + in_quotes(scratch.path()));
+  REQUIRE(r.exit_code == 0);
+  const auto doc = nlohmann::json::parse(r.out);
+  const double theory = doc.at("theory_vs_m_s").get<double>();
+  CHECK(doc.at("median_arrival_fit_vs_m_s").get<double>() == Approx(theory).epsilon(0.01));
+  CHECK(doc.at("peak_shear_strain").get<double>() < 1e-6);
+  CHECK(doc.at("pulse").at("frequency_over_cutoff").get<double>() < 0.2);
+  for (const char* f : {"shot.csv", "shot.png", "arrivals.png"}) CHECK(std::filesystem::exists(scratch / f));
+
+  // The exported shot analysed as if it came from a scope: the same top-receiver cross-correlation.
+  const double length = doc.at("travel_length_m").get<double>();
+  const double rho = doc.at("bulk_density_kg_m3").get<double>();
+  const CliResult a = run_cli("analyse " + in_quotes(scratch / "shot.csv") + " --length " + exact(length) +
+                              " --density " + exact(rho) + " --input input --output output --baseline none --json");
+  REQUIRE(a.exit_code == 0);
+  const auto analysed = nlohmann::json::parse(a.out);
+  const auto& shots = analysed.at("files");
+  REQUIRE(shots.size() == 1);
+  const double vs_analyse = shots[0].at("methods").at("cross_correlation_global").at("vs_m_s").get<double>();
+  const double vs_run = doc.at("methods").at("cross_correlation_global").at("direct").at("vs_m_s").get<double>();
+  CHECK(vs_analyse == Approx(vs_run).epsilon(1e-3));
+}
+
+TEST_CASE("bender tests a compression hold point and reports every method", "[cli][bender]") {
+  const ScratchFolder scratch("bender_hold");
+  const std::string scene = std::string(BENDERLAB_SOURCE_DIR) + "/experiments/compression/reduced_water_ph4.toml";
+  REQUIRE(run_cli("compress " + in_quotes(scene) + " --output " + in_quotes(scratch / "compress")).exit_code == 0);
+  const auto snapshot = scratch / "compress" / "snapshot_hold_20kPa.h5";
+  const CliResult r = run_cli("bender " + in_quotes(snapshot) + " --layers 2 --json --output " + in_quotes(scratch / "test"));
+  REQUIRE(r.exit_code == 0);
+  const auto doc = nlohmann::json::parse(r.out);
+  CHECK(doc.at("methods").size() == 7);
+  CHECK(doc.at("peak_shear_strain").get<double>() > 0.0);
+  CHECK(doc.at("peak_shear_strain").get<double>() < 1e-6);
+  CHECK(doc.at("static_mean_field_g_pa").get<double>() > 0.0);
+  CHECK(std::filesystem::exists(scratch / "test" / "shot.csv"));
+  // Progress and the relaxation go to stderr, never into the JSON on stdout.
+  CHECK(r.err.find("relaxed before the test") != std::string::npos);
+}
+
+TEST_CASE("bender refuses a file that is not a snapshot, naming it", "[cli][bender]") {
+  const ScratchFolder scratch("bender_bad");
+  const auto bad = scratch / "not_a_snapshot.h5";
+  { std::ofstream(bad) << "hello\n"; }
+  const CliResult r = run_cli("bender " + in_quotes(bad) + " --output " + in_quotes(scratch / "out"));
+  CHECK(r.exit_code != 0);
+  CHECK(r.err.find("not_a_snapshot.h5") != std::string::npos);
+  CHECK_FALSE(std::filesystem::exists(scratch / "out" / "shot.csv"));
+}
