@@ -11,6 +11,7 @@ Command unsat_command();
 Command dem_command();
 Command compress_command();
 Command bender_command();
+Command wave_error_command();
 
 const std::vector<Command>& all_commands() {
   static const std::vector<Command> commands = {
@@ -22,6 +23,7 @@ const std::vector<Command>& all_commands() {
       dem_command(),
       compress_command(),
       bender_command(),
+      wave_error_command(),
   };
   return commands;
 }

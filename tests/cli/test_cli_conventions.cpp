@@ -21,7 +21,7 @@ TEST_CASE("the version flag prints the project version and exits 0", "[cli]") {
 TEST_CASE("the help flag lists every registered subcommand", "[cli]") {
   const CliResult r = run_cli("--help");
   CHECK(r.exit_code == 0);
-  for (const char* sub : {"run", "analyse", "filter", "inspect", "unsat", "dem", "compress", "bender"}) CHECK(r.out.find(sub) != std::string::npos);
+  for (const char* sub : {"run", "analyse", "filter", "inspect", "unsat", "dem", "compress", "bender", "wave-error"}) CHECK(r.out.find(sub) != std::string::npos);
 }
 
 TEST_CASE("a usage error is one line on stderr and exit code 2", "[cli]") {

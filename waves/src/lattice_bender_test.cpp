@@ -7,9 +7,10 @@
 
 namespace benderlab::waves {
 
-LatticeBenderPlan plan_lattice_bender_test(LatticeSettings settings, double l_over_lambda) {
+LatticeBenderPlan plan_lattice_bender_test(LatticeSettings settings, double l_over_lambda, int rows) {
   if (!(l_over_lambda > 0.0)) throw std::invalid_argument("lattice bender test: L/lambda must be > 0");
-  constexpr int rows = 160, last = 120;
+  if (rows < 32) throw std::invalid_argument("lattice bender test: needs >= 32 rows, got " + std::to_string(rows));
+  const int step = rows * 3 / 16, last = 4 * step;
   settings.rows = rows;
   const ShearWaveModel model = shear_wave_model(settings); // refuses the chain
   LatticeBenderPlan plan{build_lattice(settings), {}, 0.0, long_wave_shear_speed(model), acoustic_cutoff_hz(model), 0.0};
@@ -23,14 +24,15 @@ LatticeBenderPlan plan_lattice_bender_test(LatticeSettings settings, double l_ov
   const double wavelength = plan.theory_vs_m_s / test.pulse.frequency_hz;
   test.pulse.amplitude_m = 1e-6 * wavelength / (2.0 * std::numbers::pi);
   test.transmitter = plan.lattice.rows.front();
-  for (int r : {30, 60, 90, last}) {
+  for (int r : {step, 2 * step, 3 * step, last}) {
     test.receivers.push_back({r == last ? std::string("output") : "row_" + std::to_string(r),
                               plan.lattice.rows[static_cast<std::size_t>(r)]});
   }
   test.force_wall = 0;
-  // The echo from the top wall (row 159) is back at row 120 after 198 rows of travel; the pulse's
-  // tail passes row 120 at 120 rows plus one wavelength (<= 30 rows for L/lambda >= 4).
-  test.duration_s = 170.0 * h / plan.theory_vs_m_s;
+  // The echo from the top wall (row rows - 1) is back at the last receiver after
+  // 2 (rows - 1) - last rows of travel (198 of 160 rows); the pulse's tail passes it at last rows
+  // plus one wavelength (<= last / 4 for L/lambda >= 4): stop halfway between.
+  test.duration_s = (static_cast<double>(rows) * 17.0 / 16.0) * h / plan.theory_vs_m_s;
   return plan;
 }
 

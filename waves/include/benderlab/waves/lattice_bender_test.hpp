@@ -1,6 +1,7 @@
 #pragma once
 // The virtual bender test on a lattice of lattice.hpp, planned from the analytic wave
-// (lattice_theory.hpp): receivers at rows 30, 60, 90 and 120 of 160 ("output" the last), a
+// (lattice_theory.hpp): receivers at 3/16, 6/16, 9/16 and 12/16 of the rows (rows 30, 60, 90 and
+// 120 of the default 160; "output" the last), a
 // one-cycle pulse whose wavelength at the long-wave speed gives the target L/lambda at the last
 // receiver, a strain amplitude of 1e-6, and a run that ends before the echo from the top wall
 // returns to the last receiver. Used by the lattice tests and `benderlab run --scene`.
@@ -20,8 +21,8 @@ struct LatticeBenderPlan {
   double density_kg_m3 = 0.0;       // sphere mass / (area per sphere x 2R)
 };
 
-// `settings.rows` is set to 160 here. Throws std::invalid_argument for the chain or an L/lambda
-// that is not positive.
-LatticeBenderPlan plan_lattice_bender_test(LatticeSettings settings, double l_over_lambda = 4.0);
+// `settings.rows` is set to `rows` here. Throws std::invalid_argument for the chain, an L/lambda
+// that is not positive or fewer than 32 rows.
+LatticeBenderPlan plan_lattice_bender_test(LatticeSettings settings, double l_over_lambda = 4.0, int rows = 160);
 
 } // namespace benderlab::waves
