@@ -27,6 +27,9 @@ struct RunArgs {
   std::string scene = "clay";
   std::string output = "benderlab-run";
   bool json = false;
+  int lattice_rows = 160;
+  int lattice_columns = 4;
+  int threads = 1;
   waves::SpecimenBenderSettings settings;
 };
 
@@ -56,16 +59,17 @@ VirtualTestSpec clay_spec(const RunArgs& a) {
   return specimen_test_spec(scene.title, specimen, scene.system, a.settings);
 }
 
-VirtualTestSpec lattice_spec(waves::LatticeKind kind, const std::string& name) {
+VirtualTestSpec lattice_spec(waves::LatticeKind kind, const RunArgs& a) {
   waves::LatticeSettings settings;
   settings.kind = kind;
-  settings.columns = 4;
+  settings.columns = a.lattice_columns;
   settings.contact.normal_stiffness_n_m = 1e3; // thesis Table 3.1, no damping, no rolling spring
   settings.contact.tangential_stiffness_n_m = 2.0 / 7.0 * 1e3;
   settings.contact.friction_coefficient = 0.5;
-  const waves::LatticeBenderPlan plan = waves::plan_lattice_bender_test(settings);
+  const waves::LatticeBenderPlan plan = waves::plan_lattice_bender_test(settings, 4.0, a.lattice_rows);
   VirtualTestSpec spec;
-  spec.title = name;
+  spec.title = a.scene;
+  spec.system.threads = a.threads;
   spec.state = plan.lattice.state;
   spec.test = plan.test;
   spec.travel_length_m = plan.travel_length_m;
@@ -75,9 +79,10 @@ VirtualTestSpec lattice_spec(waves::LatticeKind kind, const std::string& name) {
   const dem::System<2> system(plan.lattice.state, {});
   const double area = system.box().length_m().prod();
   spec.static_shear_modulus_pa = waves::mean_field_shear_stiffness(system, area, 2.0 * settings.radius_m).shear_modulus_pa;
-  spec.notes = {fmt::format("{} x 160 spheres (R = 0.5 um, 2605 kg/m3, kn = 1e3 N/m, kt = 2/7 kn), periodic along x, "
-                            "contacts preloaded by 1e-3 R; row 0 driven, receivers at rows 30, 60, 90 and 120 ('output')",
-                            settings.columns),
+  spec.notes = {fmt::format("{} x {} spheres (R = 0.5 um, 2605 kg/m3, kn = 1e3 N/m, kt = 2/7 kn), periodic along x, "
+                            "contacts preloaded by 1e-3 R; row 0 driven, receivers at 3/16 .. 12/16 of the height "
+                            "('output' the last)",
+                            settings.columns, a.lattice_rows),
                 "pulse: one sine cycle for L/lambda = 4 at the analytic long-wave speed, strain 1e-6; the run ends before "
                 "the echo from the top wall returns"};
   return spec;
@@ -87,7 +92,7 @@ int run(const RunArgs& a) {
   const std::map<std::string, waves::LatticeKind> lattices{{"square-lattice", waves::LatticeKind::square},
                                                           {"hexagonal-lattice", waves::LatticeKind::hexagonal}};
   if (a.scene == "clay") return run_virtual_test(clay_spec(a), {a.output, a.json});
-  return run_virtual_test(lattice_spec(lattices.at(a.scene), a.scene), {a.output, a.json});
+  return run_virtual_test(lattice_spec(lattices.at(a.scene), a), {a.output, a.json});
 }
 
 } // namespace
@@ -101,6 +106,11 @@ Command run_command() {
                 ->check(CLI::IsMember({"clay", "square-lattice", "hexagonal-lattice"}));
             sub.add_option("--output", a->output, "Folder for shot.csv, shot.png, arrivals.png")->capture_default_str();
             sub.add_flag("--json", a->json, "Print one JSON object on stdout");
+            sub.add_option("--lattice-rows", a->lattice_rows, "Lattice scenes: rows (height)")
+                ->capture_default_str()->check(CLI::Range(32, 1000000));
+            sub.add_option("--lattice-columns", a->lattice_columns, "Lattice scenes: spheres per row")
+                ->capture_default_str()->check(CLI::Range(3, 1000000));
+            sub.add_option("--threads", a->threads, "Lattice scenes: OpenMP threads")->capture_default_str()->check(CLI::Range(1, 256));
             add_specimen_test_options(sub, a->settings);
             return [a] { return run(*a); };
           }};
