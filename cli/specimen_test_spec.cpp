@@ -38,9 +38,9 @@ VirtualTestSpec specimen_test_spec(const std::string& title, const dem::System<2
       fmt::format("pseudo-2-D volume: box area x slab thickness 2R = {:.3g} um (stresses, density and G0 per the "
                   "same slab)",
                   1e6 * t),
-      fmt::format("transmitter: {} spheres of the rods touching the bottom wall, moved along x; receivers: {} "
-                  "layers up to the top wall ('output' next to it)",
-                  plan.test.transmitter.size(), plan.test.receivers.size()),
+      fmt::format("transmitter: the {} spheres of the rods within {:.3g} um of the bottom wall, moved along x; "
+                  "receivers: {} layers up to the top wall ('output' next to it)",
+                  plan.test.transmitter.size(), 1e6 * settings.transmitter_gap_m, plan.test.receivers.size()),
       fmt::format("mean-field (Voigt) Vs estimate {:.4g} m/s ({} mechanical contacts, {} long-range springs) "
                   "set the probe run's pulse (at most 0.1 of the cut-off)",
                   plan.vs_estimate_m_s, plan.mean_field.mechanical_contacts, plan.mean_field.long_range_springs),
@@ -61,6 +61,8 @@ VirtualTestSpec specimen_test_spec(const std::string& title, const dem::System<2
 
 void add_specimen_test_options(CLI::App& sub, waves::SpecimenBenderSettings& s) {
   sub.add_option("--l-over-lambda", s.l_over_lambda, "Target L/lambda at the top receiver")->capture_default_str();
+  sub.add_option("--transmitter-gap", s.transmitter_gap_m, "Rods whose surface is this close to the bottom wall (m) are driven")
+      ->capture_default_str();
   sub.add_option("--strain", s.shear_strain, "Target shear strain amplitude")->capture_default_str();
   sub.add_option("--layers", s.receiver_layers, "Receiver layers between transmitter and top wall")
       ->capture_default_str()->check(CLI::PositiveNumber);

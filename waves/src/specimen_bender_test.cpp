@@ -18,20 +18,22 @@ void check(const SpecimenBenderSettings& s) {
   if (!(s.shear_strain > 0.0) || !(s.shear_strain < 1e-3))
     throw std::invalid_argument("bender test shear strain must be in (0, 1e-3), got " + std::to_string(s.shear_strain));
   if (s.receiver_layers < 1) throw std::invalid_argument("bender test needs >= 1 receiver layer");
+  if (!(s.transmitter_gap_m >= 0.0) || !std::isfinite(s.transmitter_gap_m))
+    throw std::invalid_argument("bender test transmitter gap must be finite and >= 0 m");
   if (!(s.travel_times > 0.0) || !(s.probe_travel_times > 0.0))
     throw std::invalid_argument("bender test travel times must be > 0");
   if (!(s.max_cutoff_fraction > 0.0) || !(s.max_cutoff_fraction < 1.0))
     throw std::invalid_argument("bender test max cut-off fraction must be in (0, 1)");
 }
 
-// Rods (or lone spheres) with a sphere within R/2 of the bottom wall, all their spheres.
-std::vector<std::uint32_t> spheres_on_bottom_wall(const dem::System<2>& system) {
+// Rods (or lone spheres) with a sphere surface within `gap` of the bottom wall, all their spheres.
+std::vector<std::uint32_t> spheres_near_bottom_wall(const dem::System<2>& system, double gap) {
   const dem::Particles<2>& p = system.particles();
   const double bottom = system.walls()[dem::index_of(dem::BoxWall::bottom)].offset_m;
   std::set<std::int32_t> rods;
   std::vector<std::uint32_t> lone;
   for (std::uint32_t i = 0; i < p.size(); ++i) {
-    if (p.position[i].y() - 1.5 * p.radius[i] > bottom) continue;
+    if (p.position[i].y() - p.radius[i] - gap > bottom) continue;
     if (p.rod[i] == dem::no_rod) lone.push_back(i);
     else rods.insert(p.rod[i]);
   }
@@ -66,8 +68,8 @@ SpecimenBenderPlan plan_specimen_bender_test(const dem::System<2>& specimen, con
   plan.state = specimen.state();
   plan.state.parameters.background_damping_kg_s = s.background_damping_kg_s;
   BenderTestSettings& test = plan.test;
-  test.transmitter = spheres_on_bottom_wall(specimen);
-  if (test.transmitter.empty()) throw std::invalid_argument("bender test: no rod touches the bottom wall");
+  test.transmitter = spheres_near_bottom_wall(specimen, s.transmitter_gap_m);
+  if (test.transmitter.empty()) throw std::invalid_argument("bender test: no rod is near the bottom wall");
 
   // Receiver bands from the highest transmitter centre to the top wall.
   const std::set<std::uint32_t> driven(test.transmitter.begin(), test.transmitter.end());

@@ -1,8 +1,9 @@
 #pragma once
 // A virtual bender test planned for a pseudo-2-D clay specimen between the four walls of
 // dem/specimen.hpp (e.g. a hold point of a compression run), SI units:
-//   - transmitter: every rod with a sphere touching the bottom wall (within R/2 of it), moved
-//     along x as a whole, so no bond is strained by the drive;
+//   - transmitter: every rod with a sphere whose surface is within `transmitter_gap_m` of the
+//     bottom wall (default one sphere diameter: in a loose packing only a few rods touch the wall
+//     itself), moved along x as a whole, so no bond is strained by the drive;
 //   - receivers: the other spheres in `receiver_layers` bands of equal height between the
 //     transmitter and the top wall; the band next to the top wall is "output", the others
 //     "layer_1", ... upwards; the top wall's tangential force is "wall_force";
@@ -23,6 +24,7 @@ namespace benderlab::waves {
 
 struct SpecimenBenderSettings {
   double l_over_lambda = 3.5;          // issue #6: >= 3.33
+  double transmitter_gap_m = 1e-6;     // 2R of the thesis' spheres
   double shear_strain = 1e-7;          // issue #6: < 1e-6
   int receiver_layers = 4;
   int cycles = 1;
