@@ -36,29 +36,6 @@ struct CompressArgs {
   bool json_output = false;
 };
 
-// One bar per stage, in per cent: the stages' own estimates of what is done.
-class StageBars {
-public:
-  void update(const std::string& stage, double fraction) {
-    if (stage != stage_) {
-      finish();
-      stage_ = stage;
-      bar_ = std::make_unique<ProgressBar>(stage, 100);
-      done_ = 0;
-    }
-    const auto now = static_cast<std::size_t>(std::floor(100.0 * fraction));
-    if (now > done_) bar_->advance(now - done_), done_ = now;
-  }
-  void finish() {
-    if (bar_) bar_->finish();
-    bar_.reset();
-  }
-
-private:
-  std::string stage_;
-  std::unique_ptr<ProgressBar> bar_;
-  std::size_t done_ = 0;
-};
 
 std::string curve_csv(const std::vector<CompressionRecord>& records) {
   std::string csv =

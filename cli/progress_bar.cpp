@@ -2,6 +2,7 @@
 
 #include <fmt/core.h>
 
+#include <cmath>
 #include <cstdio>
 #include <unistd.h>
 
@@ -48,6 +49,22 @@ void ProgressBar::draw() {
                total_, 100.0 * fraction, elapsed_s, left_s);
   }
   std::fflush(stderr);
+}
+
+void StageBars::update(const std::string& stage, double fraction) {
+  if (stage != stage_) {
+    finish();
+    stage_ = stage;
+    bar_ = std::make_unique<ProgressBar>(stage, 100);
+    done_ = 0;
+  }
+  const auto now = static_cast<std::size_t>(std::floor(100.0 * fraction));
+  if (now > done_) bar_->advance(now - done_), done_ = now;
+}
+
+void StageBars::finish() {
+  if (bar_) bar_->finish();
+  bar_.reset();
 }
 
 } // namespace benderlab::cli

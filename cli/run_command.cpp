@@ -37,35 +37,21 @@ VirtualTestSpec clay_spec(const RunArgs& a) {
   const experiments::CompressionScene scene =
       experiments::parse_compression_scene(built_in_clay_scene_toml(), "built-in clay scene");
   std::optional<dem::SceneState<2>> loaded;
-  std::unique_ptr<ProgressBar> bar;
-  std::string stage;
-  std::size_t shown = 0;
+  StageBars bars;
   experiments::run_compression(
-      scene,
-      [&](const std::string& s, double f) {
-        if (s != stage) {
-          if (bar) bar->finish();
-          bar = std::make_unique<ProgressBar>(s, 100), stage = s, shown = 0;
-        }
-        const auto now = static_cast<std::size_t>(std::floor(100.0 * f));
-        if (now > shown) bar->advance(now - shown), shown = now;
-      },
+      scene, [&](const std::string& stage, double f) { bars.update(stage, f); },
       [&](const experiments::Milestone& m, const dem::System<2>& system) {
         if (m.kind == experiments::MilestoneKind::load_end) loaded = system.state();
       });
-  if (bar) bar->finish();
+  bars.finish();
   dem::System<2> specimen(*loaded, scene.system);
   relax_for_test(specimen);
   return specimen_test_spec(scene.title, specimen, scene.system, a.settings);
 }
 
 VirtualTestSpec lattice_spec(waves::LatticeKind kind, const RunArgs& a) {
-  waves::LatticeSettings settings;
-  settings.kind = kind;
+  waves::LatticeSettings settings = waves::clay_sphere_lattice(kind, a.lattice_rows);
   settings.columns = a.lattice_columns;
-  settings.contact.normal_stiffness_n_m = 1e3; // thesis Table 3.1, no damping, no rolling spring
-  settings.contact.tangential_stiffness_n_m = 2.0 / 7.0 * 1e3;
-  settings.contact.friction_coefficient = 0.5;
   const waves::LatticeBenderPlan plan = waves::plan_lattice_bender_test(settings, 4.0, a.lattice_rows);
   VirtualTestSpec spec;
   spec.title = a.scene;

@@ -44,13 +44,7 @@ struct Row {
 const std::vector<std::string> reported = {"first_main_peak", "cross_correlation_global", "cross_spectrum_phase"};
 
 Row run_case(const Case& c, waves::LatticeKind kind) {
-  waves::LatticeSettings s;
-  s.kind = kind;
-  s.columns = 4;
-  s.contact.normal_stiffness_n_m = 1e3;
-  s.contact.tangential_stiffness_n_m = 2.0 / 7.0 * 1e3;
-  s.contact.friction_coefficient = 0.5;
-  waves::LatticeBenderPlan plan = waves::plan_lattice_bender_test(s, 4.0, c.rows);
+  waves::LatticeBenderPlan plan = waves::plan_lattice_bender_test(waves::clay_sphere_lattice(kind, c.rows), 4.0, c.rows);
   plan.test.samples_per_period = c.samples;
   dem::SystemSettings system;
   system.time_step_fraction = c.fraction;

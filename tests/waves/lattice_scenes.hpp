@@ -1,6 +1,6 @@
 #pragma once
-// Lattices and bender-test settings shared by the waves tests: clay-sized spheres (thesis Table
-// 3.1: R = 0.5 um, 2605 kg/m3, kn = 1e3 N/m, kt = 2/7 kn), no damping, no rolling spring.
+// Lattices and bender-test settings shared by the waves tests (waves::clay_sphere_lattice: the
+// thesis' spheres, no damping, no rolling spring).
 #include "benderlab/waves/bender_test.hpp"
 #include "benderlab/waves/lattice.hpp"
 
@@ -9,16 +9,7 @@
 
 namespace benderlab::waves::test {
 
-inline LatticeSettings clay_lattice(LatticeKind kind, int rows) {
-  LatticeSettings s;
-  s.kind = kind;
-  s.rows = rows;
-  s.columns = 4;
-  s.contact.normal_stiffness_n_m = 1e3;
-  s.contact.tangential_stiffness_n_m = 2.0 / 7.0 * 1e3;
-  s.contact.friction_coefficient = 0.5;
-  return s;
-}
+inline LatticeSettings clay_lattice(LatticeKind kind, int rows) { return clay_sphere_lattice(kind, rows); }
 
 // One receiver per listed row, named "row_<n>".
 inline std::vector<Receiver> row_receivers(const Lattice& lattice, const std::vector<int>& rows) {

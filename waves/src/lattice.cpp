@@ -26,6 +26,17 @@ double top_wall_overlap_m(const LatticeSettings& s) {
 
 } // namespace
 
+LatticeSettings clay_sphere_lattice(LatticeKind kind, int rows) {
+  LatticeSettings s;
+  s.kind = kind;
+  s.rows = rows;
+  s.columns = 4;
+  s.contact.normal_stiffness_n_m = 1e3;
+  s.contact.tangential_stiffness_n_m = 2.0 / 7.0 * 1e3;
+  s.contact.friction_coefficient = 0.5;
+  return s;
+}
+
 Lattice build_lattice(const LatticeSettings& s) {
   check(s);
   Lattice lattice;

@@ -36,6 +36,11 @@ struct Lattice {
   double row_spacing_m = 0.0;                   // h: a (square, chain) or a sqrt(3)/2 (hexagonal)
 };
 
+// The checks' lattice: 4 columns of the thesis' spheres (Table 3.1: R = 0.5 um, 2605 kg/m3,
+// kn = 1e3 N/m, kt = 2/7 kn), friction 0.5 (never reached by a small wave), no damping, no
+// rolling spring: the contact law the analytic waves of lattice_theory.hpp assume.
+LatticeSettings clay_sphere_lattice(LatticeKind kind, int rows);
+
 // Throws std::invalid_argument naming the setting that is out of range (fewer than 3 rows, fewer
 // than 3 columns, overlap outside (0, R/10], or contact parameters the engine refuses).
 Lattice build_lattice(const LatticeSettings& settings);
