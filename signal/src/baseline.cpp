@@ -1,5 +1,6 @@
 #include "benderlab/signal/baseline.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <sstream>
@@ -60,8 +61,12 @@ Trace subtract_baseline(const Trace& trace, std::size_t fit_samples, BaselineSha
   for (const Channel& c : trace.channels()) {
     const Line line = fit(c.values, fit_samples, shape);
     std::vector<double> values(c.values.size());
-    for (std::size_t i = 0; i < values.size(); ++i)
-      values[i] = c.values[i] - (line.intercept + line.slope * static_cast<double>(i));
+    if (line.slope == 0.0) // a constant: the same values as the line gives, without the index
+      std::transform(c.values.begin(), c.values.end(), values.begin(),
+                     [offset = line.intercept](double v) { return v - offset; });
+    else
+      for (std::size_t i = 0; i < values.size(); ++i)
+        values[i] = c.values[i] - (line.intercept + line.slope * static_cast<double>(i));
     corrected.push_back({c.name, c.unit, std::move(values)});
   }
   return trace.with_channels(std::move(corrected));

@@ -75,8 +75,9 @@ PlanPair plans_for(std::size_t n) {
 } // namespace
 
 std::size_t fft_good_size(std::size_t min_n) {
-  std::size_t n = min_n < 1 ? 1 : min_n;
-  while (!is_5_smooth(n)) ++n;
+  const std::size_t step = min_n < 512 ? 1 : 128;
+  std::size_t n = std::max<std::size_t>((min_n + step - 1) / step * step, 1);
+  while (!is_5_smooth(n)) n += step;
   return n;
 }
 

@@ -16,8 +16,12 @@
 
 namespace benderlab::signal::detail {
 
-// Smallest n >= min_n whose only prime factors are 2, 3 and 5: FFTW is fast there. (Factors of
-// 7 are left out: with FFTW_ESTIMATE some such lengths, e.g. 13125, ran 3x slower per n log n.)
+// Smallest n >= min_n whose only prime factors are 2, 3 and 5 and, from min_n = 512 on, that is
+// a multiple of 128: FFTW_ESTIMATE plans are fastest there. Timed on every 5-smooth length from
+// 400 to 70,000 (r2c + c2r), this takes 11-20 % less time on average than the next 5-smooth
+// length and at worst 14 % more; 20,480 instead of 20,000 (a 10,000-sample shot's spectra)
+// takes 25 % less. (Factors of 7 are left out: with FFTW_ESTIMATE some such lengths, e.g. 13125,
+// ran 3x slower per n log n.)
 std::size_t fft_good_size(std::size_t min_n);
 
 // A buffer from fftw_malloc, so every buffer has the SIMD alignment the cached plans assume.

@@ -28,6 +28,10 @@ enum class NumberStatus {
 // Reads [+-]digits[.digits][(e|E)[+-]digits] from p on and returns where that stops, or nullptr,
 // leaving value alone, when the text there is not such a number or has too many digits or too
 // large an exponent: from_chars then decides.
+// Unbounded (Bounded false) leaves out the end checks, a tenth of the work of reading a data row:
+// the caller guarantees that the text from p on reaches a character no number holds (a line's
+// '\n' or '\r') before `end`, so every scan stops there anyway.
+template <bool Bounded = true>
 inline const char* parse_short_decimal(const char* p, const char* const end,
                                        double& value) noexcept {
   static constexpr double powers_of_ten[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
@@ -35,27 +39,29 @@ inline const char* parse_short_decimal(const char* p, const char* const end,
                                              1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
   constexpr int max_digits = 19; // any 19-digit integer fits in 64 bits
   constexpr int max_power = 22;
+  // The character at q; '\0', which no number holds, at the end.
+  const auto at = [end](const char* q) { return Bounded && q == end ? '\0' : *q; };
   const auto is_digit = [](char c) { return c >= '0' && c <= '9'; };
   // Signs are taken without a branch: they vary from sample to sample, so a branch would be
   // mispredicted half of the time.
-  const bool negative = p != end && *p == '-';
-  p += p != end && (*p == '-' || *p == '+');
+  const bool negative = at(p) == '-';
+  p += at(p) == '-' || at(p) == '+';
   std::uint64_t mantissa = 0;
   int digits = 0, exponent = 0;
-  for (; p != end && is_digit(*p); ++p, ++digits)
+  for (; is_digit(at(p)); ++p, ++digits)
     mantissa = 10 * mantissa + static_cast<unsigned>(*p - '0');
-  if (p != end && *p == '.')
-    for (++p; p != end && is_digit(*p); ++p, ++digits, --exponent)
+  if (at(p) == '.')
+    for (++p; is_digit(at(p)); ++p, ++digits, --exponent)
       mantissa = 10 * mantissa + static_cast<unsigned>(*p - '0');
   if (digits == 0 || digits > max_digits || mantissa > (std::uint64_t{1} << 53)) return nullptr;
-  if (p != end && (*p == 'e' || *p == 'E')) {
+  if (at(p) == 'e' || at(p) == 'E') {
     ++p;
-    const bool negative_exponent = p != end && *p == '-';
-    p += p != end && (*p == '-' || *p == '+');
+    const bool negative_exponent = at(p) == '-';
+    p += at(p) == '-' || at(p) == '+';
     int written = 0, exponent_digits = 0;
-    for (; p != end && is_digit(*p) && exponent_digits < 4; ++p, ++exponent_digits)
+    for (; is_digit(at(p)) && exponent_digits < 4; ++p, ++exponent_digits)
       written = 10 * written + (*p - '0');
-    if (exponent_digits == 0 || (p != end && is_digit(*p))) return nullptr;
+    if (exponent_digits == 0 || is_digit(at(p))) return nullptr;
     exponent += negative_exponent ? -written : written;
   }
   if (exponent < -max_power || exponent > max_power) return nullptr;

@@ -13,11 +13,12 @@ namespace benderlab::signal::io::detail {
 
 namespace {
 
-// Newlines in the text, counted in blocks of 255 bytes so that each block's count fits in 8 bits:
+// Newlines in the text, counted in blocks of 240 bytes so that each block's count fits in 8 bits:
 // the compiler then compares and adds a whole vector of bytes at a time, where std::count widens
 // every byte to a 64-bit count and takes several times longer (on 10,000 rows, a fifth of reading).
+// 240 is a multiple of 16 bytes: no block ends in a remainder counted byte by byte.
 std::size_t count_newlines(std::string_view text) {
-  constexpr std::size_t block = 255;
+  constexpr std::size_t block = 240;
   std::size_t total = 0;
   for (std::size_t at = 0; at < text.size(); at += block) {
     const std::string_view part = text.substr(at, block);
@@ -94,7 +95,11 @@ private:
         if (first_blank_line != 0)
           in_.fail(first_blank_line, 1, "a data row (blank lines only after the last row)",
                    "an empty line");
-        read_row<Blanks>(p, end, line);
+        // A row that ends in a newline has a character there that stops every number scan.
+        if (newline)
+          read_row<Blanks, false>(p, end, line);
+        else
+          read_row<Blanks, true>(p, end, line);
       }
       p = next;
       ++line;
@@ -115,7 +120,8 @@ private:
       return c == in_.delimiter;
   }
 
-  template <bool Blanks>
+  // Bounded false: line_end holds a '\n' or '\r' (see parse_short_decimal).
+  template <bool Blanks, bool Bounded>
   void read_row(const char* const line_begin, const char* const line_end, std::size_t line) {
     const char* p = line_begin;
     if constexpr (Blanks)
@@ -129,7 +135,7 @@ private:
         // that finds the cell's end halves the work per byte. Anything else (blanks, another
         // notation, bad text) takes the general path, which also explains errors.
         double value = 0.0;
-        const char* const stop = parse_short_decimal(p, line_end, value);
+        const char* const stop = parse_short_decimal<Bounded>(p, line_end, value);
         if (stop != nullptr && (stop == line_end || ends_cell<Blanks>(*stop))) {
           target_[field]->push_back(value);
           cell_end = stop;

@@ -21,15 +21,19 @@ double index_floor(double fractional_index) { return std::floor(fractional_index
 }
 
 // Whether every sample is finite: v * 0 is 0 for a finite v and NaN otherwise, so a sum of those
-// is NaN exactly when some sample is not finite. Four partial sums, unlike a search that stops at
-// the first bad sample, run at the speed of memory; every picker checks both channels.
+// is NaN exactly when some sample is not finite. Partial sums, unlike a search that stops at the
+// first bad sample, run at the speed of memory; every picker checks both channels. Eight of them
+// (four vector registers) hide the adds' latency: four took twice as long.
 bool all_finite(std::span<const double> channel) {
-  double sum[4] = {0.0, 0.0, 0.0, 0.0};
+  constexpr std::size_t lanes = 8;
+  double sum[lanes] = {};
   std::size_t i = 0;
-  for (; i + 4 <= channel.size(); i += 4)
-    for (std::size_t lane = 0; lane < 4; ++lane) sum[lane] += channel[i + lane] * 0.0;
+  for (; i + lanes <= channel.size(); i += lanes)
+    for (std::size_t lane = 0; lane < lanes; ++lane) sum[lane] += channel[i + lane] * 0.0;
   for (; i < channel.size(); ++i) sum[0] += channel[i] * 0.0;
-  return !std::isnan(sum[0] + sum[1] + sum[2] + sum[3]);
+  double total = 0.0;
+  for (const double s : sum) total += s;
+  return !std::isnan(total);
 }
 
 // The pre-trigger samples copied into `scratch`; empty when there are too few for a noise floor.

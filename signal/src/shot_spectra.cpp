@@ -17,18 +17,26 @@ struct PaddedChannel {
   std::size_t zero_begin = 0, zero_end = 0;
 };
 
-// Writes `channel - baseline`, zero-padded to n, to b and returns the corrected channel's energy
-// (summed in sample order).
+// Writes `channel - baseline`, zero-padded to n, to b and returns the corrected channel's energy.
+// The energy is summed in four interleaved partial sums: one running sum is a chain of dependent
+// adds that takes longer than the rest of the copy.
 double load_padded(std::span<const double> channel, double baseline, PaddedChannel& b,
                    std::size_t n) {
   const double* const before = b.values.data();
   b.values.resize(n);
   if (b.values.data() != before) b.zero_begin = b.zero_end = 0; // fresh storage
-  double energy = 0.0;
-  for (std::size_t j = 0; j < channel.size(); ++j) {
+  double energy[4] = {0.0, 0.0, 0.0, 0.0};
+  std::size_t j = 0;
+  for (; j + 4 <= channel.size(); j += 4)
+    for (std::size_t lane = 0; lane < 4; ++lane) {
+      const double v = channel[j + lane] - baseline;
+      b.values[j + lane] = v;
+      energy[lane] += v * v;
+    }
+  for (; j < channel.size(); ++j) {
     const double v = channel[j] - baseline;
     b.values[j] = v;
-    energy += v * v;
+    energy[0] += v * v;
   }
   // Zeros are needed on [samples, n); only the part outside the known-zero run is written.
   const std::size_t samples = channel.size();
@@ -43,7 +51,7 @@ double load_padded(std::span<const double> channel, double baseline, PaddedChann
   }
   b.zero_begin = samples;
   b.zero_end = n;
-  return energy;
+  return (energy[0] + energy[1]) + (energy[2] + energy[3]);
 }
 
 // Transforms `channel - baseline`, zero-padded to the transform length, into `spectrum`, and

@@ -56,32 +56,74 @@ std::array<SectionRecursion, Lanes> recursions(const SosFilter& filter,
   }(std::make_index_sequence<Lanes>());
 }
 
-// Runs the cascade in place over `length` samples from each lane's `first`, two sections per
-// pass and all lanes in one loop. A section's recursion is latency-bound: its states then live in
-// registers, and the second section's work, and every other lane's, overlaps the first's next
-// sample, so a pass costs little more than one recursion alone. Each output still comes from the
-// same operations in the same order as scipy's sample-by-sample loop, so the result does not
-// change.
+// A first-order section: b2 == a2 == 0, as odd Butterworth orders have one (the thesis' low-pass
+// is one alone).
+bool is_first_order(const Biquad& q) { return q.b2 == 0.0 && q.a2 == 0.0; }
+
+// A first-order section, y[n] = u[n] - a1 y[n-1] with u[n] = b0 x[n] + b1 x[n-1], in place over
+// `length` samples from each lane's `first`, two samples per step:
+//   y[n+1] = u[n+1] - a1 y[n],   y[n+2] = (u[n+2] - a1 u[n+1]) + a1^2 y[n].
+// Sample by sample (Direct Form II transposed), each y waits for the last through a multiply and
+// three adds; here y[n+2] waits for y[n] through one multiply and one add, which runs the pass
+// about three times as fast. The sums are grouped differently from scipy's, so the outputs differ
+// from its by rounding (relative 1e-16 for a stable section; the filter tests hold them to
+// scipy's within 1e-9).
+template <std::size_t Lanes, class Iterator>
+void run_first_order(const SosFilter& filter, const LaneStates<Lanes>& initial,
+                     std::size_t section, std::array<Iterator, Lanes> first, std::size_t length) {
+  if (length == 0) return;
+  const Biquad q = filter[section];
+  const double a1_squared = q.a1 * q.a1;
+  const auto at = [&](std::size_t lane, std::size_t i) -> double& {
+    return first[lane][static_cast<std::ptrdiff_t>(i)];
+  };
+  std::array<double, Lanes> x_last, y_last;
+  for (std::size_t lane = 0; lane < Lanes; ++lane) { // the first sample from the initial state
+    x_last[lane] = at(lane, 0);
+    y_last[lane] = at(lane, 0) = q.b0 * x_last[lane] + initial[lane][section].s1;
+  }
+  std::size_t i = 1;
+  for (; i + 1 < length; i += 2)
+    for (std::size_t lane = 0; lane < Lanes; ++lane) {
+      const double x1 = at(lane, i), x2 = at(lane, i + 1);
+      const double u1 = q.b0 * x1 + q.b1 * x_last[lane];
+      const double u2 = q.b0 * x2 + q.b1 * x1;
+      at(lane, i) = u1 - q.a1 * y_last[lane];
+      at(lane, i + 1) = y_last[lane] = (u2 - q.a1 * u1) + a1_squared * y_last[lane];
+      x_last[lane] = x2;
+    }
+  if (i < length) // an even length leaves one sample
+    for (std::size_t lane = 0; lane < Lanes; ++lane)
+      at(lane, i) = (q.b0 * at(lane, i) + q.b1 * x_last[lane]) - q.a1 * y_last[lane];
+}
+
+// Runs the cascade in place over `length` samples from each lane's `first`, section after
+// section, all lanes in one loop. A second-order section's recursion is latency-bound: two of
+// them run in one pass, their states in registers, and the second section's work, and every
+// other lane's, overlaps the first's next sample, so a pass costs little more than one recursion
+// alone. Each of their outputs comes from the same operations in the same order as scipy's
+// sample-by-sample loop. A first-order section runs in a pass of its own (run_first_order).
 template <std::size_t Lanes, class Iterator>
 void run_cascade(const SosFilter& filter, const LaneStates<Lanes>& initial,
                  std::array<Iterator, Lanes> first, std::size_t length) {
-  std::size_t s = 0;
-  for (; s + 1 < filter.size(); s += 2) {
-    auto a = recursions(filter, initial, s);
-    auto b = recursions(filter, initial, s + 1);
+  const auto run = [&](auto... sections) {
     for (std::size_t i = 0; i < length; ++i)
       for (std::size_t lane = 0; lane < Lanes; ++lane) {
         auto& x = first[lane][static_cast<std::ptrdiff_t>(i)];
-        x = b[lane].step(a[lane].step(x));
+        ((x = sections[lane].step(x)), ...);
       }
-  }
-  if (s < filter.size()) {
-    auto a = recursions(filter, initial, s);
-    for (std::size_t i = 0; i < length; ++i)
-      for (std::size_t lane = 0; lane < Lanes; ++lane) {
-        auto& x = first[lane][static_cast<std::ptrdiff_t>(i)];
-        x = a[lane].step(x);
-      }
+  };
+  for (std::size_t s = 0; s < filter.size();) {
+    if (is_first_order(filter[s])) {
+      run_first_order<Lanes>(filter, initial, s, first, length);
+      s += 1;
+    } else if (s + 1 < filter.size() && !is_first_order(filter[s + 1])) {
+      run(recursions(filter, initial, s), recursions(filter, initial, s + 1));
+      s += 2;
+    } else {
+      run(recursions(filter, initial, s));
+      s += 1;
+    }
   }
 }
 

@@ -24,7 +24,8 @@ struct Biquad {
 using SosFilter = std::vector<Biquad>;
 
 // Causal filtering from rest (zero initial state), Direct Form II transposed per section:
-// the same recursion as scipy.signal.sosfilt(sos, x). Throws std::invalid_argument when the
+// the same recursion as scipy.signal.sosfilt(sos, x) (a first-order section, b2 == a2 == 0,
+// runs two samples per step: the same up to rounding). Throws std::invalid_argument when the
 // filter has no section.
 std::vector<double> sosfilt(const SosFilter& filter, std::span<const double> x);
 
