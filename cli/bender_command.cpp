@@ -4,6 +4,9 @@
 #include "specimen_test_spec.hpp"
 
 #include "benderlab/dem/snapshot.hpp"
+#include "benderlab/waves/stacked_specimen.hpp"
+
+#include <fmt/core.h>
 
 #include <memory>
 
@@ -14,6 +17,7 @@ struct BenderArgs {
   std::string snapshot;
   std::string output = "bender-test";
   bool json = false;
+  int stack = 1;
   waves::SpecimenBenderSettings settings;
 };
 
@@ -22,9 +26,15 @@ int run_bender(const BenderArgs& a) {
   if (dimension != 2)
     throw UsageError("bender: " + a.snapshot + " holds a 3-D run; the virtual bender test needs a pseudo-2-D specimen");
   const dem::Snapshot<2> s = dem::read_snapshot<2>(a.snapshot);
-  dem::System<2> specimen(s.state, s.settings);
+  dem::System<2> specimen(a.stack > 1 ? waves::stack_specimen(dem::System<2>(s.state, s.settings), a.stack) : s.state,
+                          s.settings);
   relax_for_test(specimen);
-  return run_virtual_test(specimen_test_spec(a.snapshot, specimen, s.settings, a.settings), {a.output, a.json});
+  VirtualTestSpec spec = specimen_test_spec(a.snapshot, specimen, s.settings, a.settings);
+  if (a.stack > 1)
+    spec.notes.push_back(fmt::format("column of {} copies of the snapshot's specimen stacked along z and relaxed "
+                                     "(waves/stacked_specimen.hpp)",
+                                     a.stack));
+  return run_virtual_test(spec, {a.output, a.json});
 }
 
 } // namespace
@@ -37,6 +47,8 @@ Command bender_command() {
                 ->required()->check(CLI::ExistingFile);
             sub.add_option("--output", a->output, "Folder for shot.csv, shot.png, arrivals.png")->capture_default_str();
             sub.add_flag("--json", a->json, "Print one JSON object on stdout");
+            sub.add_option("--stack", a->stack, "Test a column of this many copies of the specimen stacked along z")
+                ->capture_default_str()->check(CLI::Range(1, 1000));
             add_specimen_test_options(sub, a->settings);
             return [a] { return run_bender(*a); };
           }};

@@ -1,5 +1,7 @@
 #include "specimen_test_spec.hpp"
 
+#include "progress_bar.hpp"
+
 #include "benderlab/dem/measurements.hpp"
 #include "benderlab/dem/specimen.hpp"
 #include "benderlab/dem/stages.hpp"
@@ -10,7 +12,9 @@ namespace benderlab::cli {
 
 void relax_for_test(dem::System<2>& specimen) {
   for (std::size_t w = 0; w < specimen.walls().size(); ++w) specimen.wall(w).motion = {};
-  const dem::StageReport r = dem::relax(specimen, {});
+  StageBars bars;
+  const dem::StageReport r = dem::relax(specimen, {}, [&](double f) { bars.update("relaxation before the test", f); });
+  bars.finish();
   fmt::print(stderr, "relaxed before the test: {} steps, {}\n", r.steps, r.why);
 }
 
