@@ -12,6 +12,7 @@
 #include "benderlab/experiments/compression_scene.hpp"
 #include "benderlab/waves/lattice_bender_test.hpp"
 #include "benderlab/waves/mean_field_stiffness.hpp"
+#include "benderlab/waves/static_shear_probe.hpp"
 
 #include <fmt/core.h>
 
@@ -65,6 +66,9 @@ VirtualTestSpec lattice_spec(waves::LatticeKind kind, const RunArgs& a) {
   const dem::System<2> system(plan.lattice.state, {});
   const double area = system.box().length_m().prod();
   spec.static_shear_modulus_pa = waves::mean_field_shear_stiffness(system, area, 2.0 * settings.radius_m).shear_modulus_pa;
+  spec.static_probe = waves::static_shear_probe(plan.lattice.state, spec.system, plan.lattice.rows.front(),
+                                                plan.lattice.rows.back(), system.box().length_m().x(),
+                                                2.0 * settings.radius_m);
   spec.notes = {fmt::format("{} x {} spheres (R = 0.5 um, 2605 kg/m3, kn = 1e3 N/m, kt = 2/7 kn), periodic along x, "
                             "contacts preloaded by 1e-3 R; row 0 driven, receivers at 3/16 .. 12/16 of the height "
                             "('output' the last)",

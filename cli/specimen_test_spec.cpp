@@ -32,6 +32,7 @@ VirtualTestSpec specimen_test_spec(const std::string& title, const dem::System<2
   spec.cutoff_frequency_hz = plan.cutoff_frequency_hz;
   const double width = dem::box_width_m(specimen);
   const double t = plan.thickness_m;
+
   spec.notes = {
       fmt::format("specimen {:.4g} x {:.4g} um, {} spheres, void ratio {:.4g}, sigma'z {:.4g} kPa (top) / {:.4g} kPa "
                   "(bottom)",
@@ -49,6 +50,8 @@ VirtualTestSpec specimen_test_spec(const std::string& title, const dem::System<2
                   "set the probe run's pulse (at most 0.1 of the cut-off)",
                   plan.vs_estimate_m_s, plan.mean_field.mechanical_contacts, plan.mean_field.long_range_springs),
       "receiver signals: run with the pulse minus the same run without it (removes the specimen's creep)",
+      "no static shear probe: between fixed side walls a simple shear pushes the rods into the walls (measured "
+      "1695 MPa on the built-in specimen, 3.7x the Voigt bound): it needs a laterally periodic specimen",
       "rods are ~10 um long: a wavelength of a few rod lengths makes this a near-field, dispersive test "
       "(issue #6: taller specimens are not built yet)"};
   spec.retune = [plan, settings](VirtualTestSpec& tuned, double probe_vs) {

@@ -141,6 +141,10 @@ int run_virtual_test(const VirtualTestSpec& given, const VirtualTestOutput& out)
              {"median_arrival_fit_g0_pa", finite_or_null(dynamic_g0)},
              {"median_direct_vs_m_s", finite_or_null(top.median_vs_m_s)},
              {"static_mean_field_g_pa", spec.static_shear_modulus_pa},
+             {"static_probe", spec.static_probe ? json{{"g_pa", spec.static_probe->shear_modulus_pa},
+                                                       {"converged", spec.static_probe->converged},
+                                                       {"relaxation_steps", spec.static_probe->steps}}
+                                                 : json()},
              {"theory_vs_m_s", spec.theory_vs_m_s ? json(*spec.theory_vs_m_s) : json()},
              {"l_over_lambda", {{"input", finite_or_null(top.l_over_lambda_input)},
                                 {"received", finite_or_null(top.l_over_lambda_received)}}},
@@ -170,6 +174,10 @@ int run_virtual_test(const VirtualTestSpec& given, const VirtualTestOutput& out)
              top.median_vs_m_s, median_fit_vs, dynamic_g0 / 1e6);
   fmt::print("  static mean-field (Voigt) G = {:.4g} MPa: dynamic G0 / static G = {:.3g}\n",
              spec.static_shear_modulus_pa / 1e6, dynamic_g0 / spec.static_shear_modulus_pa);
+  if (spec.static_probe)
+    fmt::print("  static shear probe G = {:.4g} MPa ({}, {} relaxation steps): dynamic G0 / probe G = {:.3g}\n",
+               spec.static_probe->shear_modulus_pa / 1e6, spec.static_probe->converged ? "relaxed" : "NOT relaxed",
+               spec.static_probe->steps, dynamic_g0 / spec.static_probe->shear_modulus_pa);
   if (spec.theory_vs_m_s)
     fmt::print("  analytic long-wave Vs = {:.2f} m/s: arrival fits off by {:+.2f} %\n", *spec.theory_vs_m_s,
                100.0 * (median_fit_vs / *spec.theory_vs_m_s - 1.0));

@@ -6,6 +6,7 @@
 // receiver with every pick) and DIR/arrivals.png (arrival time against distance per method).
 #include "benderlab/dem/system.hpp"
 #include "benderlab/waves/bender_test.hpp"
+#include "benderlab/waves/static_shear_probe.hpp"
 
 #include <filesystem>
 #include <functional>
@@ -22,6 +23,7 @@ struct VirtualTestSpec {
   double travel_length_m = 0.0;     // transmitter to the "output" receiver
   double bulk_density_kg_m3 = 0.0;  // for G0 = rho Vs^2 (pseudo-2-D convention stated in notes)
   double static_shear_modulus_pa = 0.0; // mean-field (Voigt) G of the contact network
+  std::optional<waves::StaticProbeResult> static_probe; // relaxed G from a small static shear
   double cutoff_frequency_hz = 0.0;
   std::optional<double> theory_vs_m_s;  // analytic long-wave speed, for lattices
   std::vector<std::string> notes;       // conventions and choices, printed and in the JSON

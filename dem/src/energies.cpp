@@ -8,8 +8,10 @@
 namespace benderlab::dem {
 namespace {
 
-template <int D> double kinetic_rotation(const Spin<D>& spin, double inverse_inertia) {
-  return 0.5 * squared_norm(spin) / inverse_inertia;
+// From the solid-sphere inertia 2/5 m R^2 (particles.hpp), not 1 / inverse_inertia: a sphere
+// held by a driver or probe has inverse inertia 0, and 0 / 0 would make the sum NaN.
+template <int D> double kinetic_rotation(const Spin<D>& spin, double mass, double radius) {
+  return 0.5 * squared_norm(spin) * 0.4 * mass * radius * radius;
 }
 
 template <int D> double spring_energy(const std::vector<Vec<D>>& springs, std::size_t k, double stiffness) {
@@ -25,7 +27,7 @@ template <int D> Energies System<D>::energies() const {
   Energies e;
   for (std::size_t i = 0; i < p.size(); ++i) {
     e.translational_kinetic_j += 0.5 * p.mass[i] * p.velocity[i].squaredNorm();
-    e.rotational_kinetic_j += kinetic_rotation<D>(p.angular_velocity[i], p.inverse_inertia[i]);
+    e.rotational_kinetic_j += kinetic_rotation<D>(p.angular_velocity[i], p.mass[i], p.radius[i]);
   }
   const double range = sphere_features_.charges ? par.coulomb.range_m : 0.0;
   for (std::uint32_t i = 0; i < p.size(); ++i) {

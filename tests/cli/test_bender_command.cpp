@@ -37,6 +37,9 @@ TEST_CASE("run on the hexagonal lattice gives the analytic Vs and a CSV that ana
   CHECK(doc.at("peak_shear_strain").get<double>() < 1e-6);
   CHECK(doc.at("pulse").at("frequency_over_cutoff").get<double>() < 0.2);
   for (const char* f : {"shot.csv", "shot.png", "arrivals.png"}) CHECK(std::filesystem::exists(scratch / f));
+  // Static and dynamic agree on a lattice: G from the static probe against rho c^2.
+  const double rho_c2 = doc.at("bulk_density_kg_m3").get<double>() * theory * theory;
+  CHECK(doc.at("static_probe").at("g_pa").get<double>() == Approx(rho_c2).epsilon(0.02));
 
   // The exported shot analysed as if it came from a scope: the same top-receiver cross-correlation.
   const double length = doc.at("travel_length_m").get<double>();

@@ -26,14 +26,15 @@ void check(const SpecimenBenderSettings& s) {
     throw std::invalid_argument("bender test max cut-off fraction must be in (0, 1)");
 }
 
-// Rods (or lone spheres) with a sphere surface within `gap` of the bottom wall, all their spheres.
-std::vector<std::uint32_t> spheres_near_bottom_wall(const dem::System<2>& system, double gap) {
+} // namespace
+
+std::vector<std::uint32_t> rods_near_wall(const dem::System<2>& system, dem::BoxWall which, double gap) {
   const dem::Particles<2>& p = system.particles();
-  const double bottom = system.walls()[dem::index_of(dem::BoxWall::bottom)].offset_m;
+  const dem::Wall<2>& wall = system.walls()[dem::index_of(which)];
   std::set<std::int32_t> rods;
   std::vector<std::uint32_t> lone;
   for (std::uint32_t i = 0; i < p.size(); ++i) {
-    if (p.position[i].y() - p.radius[i] - gap > bottom) continue;
+    if (wall.normal.dot(p.position[i]) - wall.offset_m - p.radius[i] > gap) continue;
     if (p.rod[i] == dem::no_rod) lone.push_back(i);
     else rods.insert(p.rod[i]);
   }
@@ -43,8 +44,6 @@ std::vector<std::uint32_t> spheres_near_bottom_wall(const dem::System<2>& system
   std::sort(driven.begin(), driven.end());
   return driven;
 }
-
-} // namespace
 
 bool tune_pulse(SpecimenBenderPlan& plan, double vs_m_s, double travel_times, double max_cutoff_fraction,
                 const SpecimenBenderSettings& s) {
@@ -68,7 +67,7 @@ SpecimenBenderPlan plan_specimen_bender_test(const dem::System<2>& specimen, con
   plan.state = specimen.state();
   plan.state.parameters.background_damping_kg_s = s.background_damping_kg_s;
   BenderTestSettings& test = plan.test;
-  test.transmitter = spheres_near_bottom_wall(specimen, s.transmitter_gap_m);
+  test.transmitter = rods_near_wall(specimen, dem::BoxWall::bottom, s.transmitter_gap_m);
   if (test.transmitter.empty()) throw std::invalid_argument("bender test: no rod is near the bottom wall");
 
   // Receiver bands from the highest transmitter centre to the top wall.

@@ -16,6 +16,7 @@
 //   - density: sphere mass over the box area times the slab thickness 2R (the pseudo-2-D volume
 //     convention of the compression stages), so G = rho Vs^2 is per the same slab as the stresses.
 
+#include "benderlab/dem/specimen.hpp"
 #include "benderlab/dem/system.hpp"
 #include "benderlab/waves/bender_test.hpp"
 #include "benderlab/waves/mean_field_stiffness.hpp"
@@ -46,6 +47,10 @@ struct SpecimenBenderPlan {
   double vs_estimate_m_s = 0.0;    // sqrt(G_mean_field / rho)
   double cutoff_frequency_hz = 0.0; // sqrt(kn / m) / pi of one sphere: the chain's cut-off
 };
+
+// Every sphere of the rods (or lone spheres) with a sphere surface within `gap_m` of the wall,
+// increasing.
+std::vector<std::uint32_t> rods_near_wall(const dem::System<2>& specimen, dem::BoxWall wall, double gap_m);
 
 // Sets the pulse frequency, amplitude and the run's duration from a shear-wave speed (m/s) and
 // returns whether the frequency had to be capped at max_cutoff_fraction of the cut-off.
