@@ -9,6 +9,7 @@
 #include <fmt/core.h>
 
 #include <memory>
+#include <optional>
 
 namespace benderlab::cli {
 namespace {
@@ -18,6 +19,7 @@ struct BenderArgs {
   std::string output = "bender-test";
   bool json = false;
   int stack = 1;
+  std::optional<double> permittivity;
   waves::SpecimenBenderSettings settings;
 };
 
@@ -29,7 +31,8 @@ int run_bender(const BenderArgs& a) {
   dem::System<2> specimen(a.stack > 1 ? waves::stack_specimen(dem::System<2>(s.state, s.settings), a.stack) : s.state,
                           s.settings);
   relax_for_test(specimen);
-  VirtualTestSpec spec = specimen_test_spec(a.snapshot, specimen, s.settings, a.settings);
+  VirtualTestSpec spec = specimen_test_spec(a.snapshot, specimen, s.settings, a.settings, a.permittivity);
+  write_tested_configuration(specimen, a.snapshot, a.output);
   if (a.stack > 1)
     spec.notes.push_back(fmt::format("column of {} copies of the snapshot's specimen stacked along z and relaxed "
                                      "(waves/stacked_specimen.hpp)",
@@ -49,6 +52,8 @@ Command bender_command() {
             sub.add_flag("--json", a->json, "Print one JSON object on stdout");
             sub.add_option("--stack", a->stack, "Test a column of this many copies of the specimen stacked along z")
                 ->capture_default_str()->check(CLI::Range(1, 1000));
+            sub.add_option("--permittivity", a->permittivity,
+                           "Pore fluid's relative permittivity, for the thesis' effective density (eq. 4.11)");
             add_specimen_test_options(sub, a->settings);
             return [a] { return run_bender(*a); };
           }};

@@ -1,10 +1,15 @@
 #include "specimen_test_spec.hpp"
 
+#include "configuration_plot.hpp"
 #include "progress_bar.hpp"
 
 #include "benderlab/dem/measurements.hpp"
 #include "benderlab/dem/specimen.hpp"
 #include "benderlab/dem/stages.hpp"
+#include "benderlab/models/effective_density.hpp"
+
+#include <filesystem>
+#include <set>
 
 #include <fmt/core.h>
 
@@ -18,8 +23,28 @@ void relax_for_test(dem::System<2>& specimen) {
   fmt::print(stderr, "relaxed before the test: {} steps, {}\n", r.steps, r.why);
 }
 
+namespace {
+
+// Rods (a sphere without a rod counts as its own) with a mechanical contact with another rod:
+// the "loaded" particles of thesis 4.x that carry the force chains.
+double force_carrying_fraction(const dem::System<2>& specimen) {
+  const dem::Particles<2>& p = specimen.particles();
+  const auto particle = [&](std::uint32_t i) { return p.rod[i] == dem::no_rod ? -1 - static_cast<std::int64_t>(i) : p.rod[i]; };
+  std::set<std::int64_t> all, loaded;
+  for (std::uint32_t i = 0; i < p.size(); ++i) all.insert(particle(i));
+  for (const auto& c : dem::interactions(specimen)) {
+    if (c.kind != dem::InteractionKind::mechanical) continue;
+    loaded.insert(particle(c.first));
+    loaded.insert(particle(c.second));
+  }
+  return static_cast<double>(loaded.size()) / static_cast<double>(all.size());
+}
+
+} // namespace
+
 VirtualTestSpec specimen_test_spec(const std::string& title, const dem::System<2>& specimen,
-                                   const dem::SystemSettings& system, const waves::SpecimenBenderSettings& settings) {
+                                   const dem::SystemSettings& system, const waves::SpecimenBenderSettings& settings,
+                                   std::optional<double> permittivity) {
   const waves::SpecimenBenderPlan plan = waves::plan_specimen_bender_test(specimen, settings);
   VirtualTestSpec spec;
   spec.title = title;
@@ -33,6 +58,23 @@ VirtualTestSpec specimen_test_spec(const std::string& title, const dem::System<2
   const double width = dem::box_width_m(specimen);
   const double t = plan.thickness_m;
 
+  const dem::Coordination k = dem::coordination(specimen);
+  const double top_pa = dem::wall_normal_stress(specimen, dem::index_of(dem::BoxWall::top), width, t);
+  const double bottom_pa = dem::wall_normal_stress(specimen, dem::index_of(dem::BoxWall::bottom), width, t);
+  const double loaded = force_carrying_fraction(specimen);
+  spec.specimen_measures = {{"vertical_stress_pa", 0.5 * (top_pa + bottom_pa)},
+                            {"void_ratio", dem::void_ratio(specimen.particles(), dem::box_area_m2(specimen))},
+                            {"rods", static_cast<double>(k.rods)},
+                            {"force_carrying_rod_fraction", loaded},
+                            {"mechanical_contacts", static_cast<double>(k.mechanical_contacts)},
+                            {"long_range_interactions", static_cast<double>(k.long_range_interactions)},
+                            {"edge_to_face_contacts", static_cast<double>(k.edge_to_face_contacts)},
+                            {"mechanical_rod_pairs_per_rod", k.mechanical_per_rod},
+                            {"long_range_rod_pairs_per_rod", k.long_range_per_rod}};
+  // Equal rods: the mass fraction of force-carrying rods is their number fraction.
+  spec.dem_effective_density_factor = loaded;
+  if (permittivity)
+    spec.thesis_effective_density_factor = models::effective_density_factor(0.5 * (top_pa + bottom_pa), *permittivity);
   spec.notes = {
       fmt::format("specimen {:.4g} x {:.4g} um, {} spheres, void ratio {:.4g}, sigma'z {:.4g} kPa (top) / {:.4g} kPa "
                   "(bottom)",
@@ -64,6 +106,11 @@ VirtualTestSpec specimen_test_spec(const std::string& title, const dem::System<2
                                              : std::string()));
   };
   return spec;
+}
+
+void write_tested_configuration(const dem::System<2>& specimen, const std::string& title, const std::string& dir) {
+  std::filesystem::create_directories(dir);
+  write_configuration_plot(specimen, title + ": as tested", std::filesystem::path(dir) / "configuration.png");
 }
 
 void add_specimen_test_options(CLI::App& sub, waves::SpecimenBenderSettings& s) {

@@ -7,6 +7,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include <optional>
+
 namespace benderlab::cli {
 
 // A specimen straight from a loading stage still moves: a tiny pulse then only seeds the
@@ -14,8 +16,15 @@ namespace benderlab::cli {
 // kinetic energy is < 1e-5 of the elastic one) brings it to rest first; prints what it did on stderr.
 void relax_for_test(dem::System<2>& specimen);
 
+// `permittivity`: the pore fluid's relative permittivity, for the thesis' effective-density factor
+// (eq. 4.11); none to leave it out.
 VirtualTestSpec specimen_test_spec(const std::string& title, const dem::System<2>& specimen,
-                                   const dem::SystemSettings& system, const waves::SpecimenBenderSettings& settings);
+                                   const dem::SystemSettings& system, const waves::SpecimenBenderSettings& settings,
+                                   std::optional<double> permittivity = std::nullopt);
+
+// DIR/configuration.png of the specimen as tested (mechanical contacts as open circles,
+// electro-chemical interactions as crosses: the force-chain picture of thesis Figure 4.11).
+void write_tested_configuration(const dem::System<2>& specimen, const std::string& title, const std::string& dir);
 
 // The options of SpecimenBenderSettings on a subcommand (defaults shown in --help).
 void add_specimen_test_options(CLI::App& sub, waves::SpecimenBenderSettings& settings);

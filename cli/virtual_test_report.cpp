@@ -85,6 +85,19 @@ const signal::MethodResult* find_method(const signal::ShotAnalysis& a, const std
   return nullptr;
 }
 
+json optional_json(const std::optional<double>& v) { return v ? finite_or_null(*v) : json(); }
+
+std::optional<double> scaled(const std::optional<double>& factor, double value) {
+  if (!factor) return std::nullopt;
+  return *factor * value;
+}
+
+json measures_json(const VirtualTestSpec& spec) {
+  json j = json::object();
+  for (const auto& [name, value] : spec.specimen_measures) j[name] = finite_or_null(value);
+  return j;
+}
+
 double median_of(std::vector<double> v) {
   v.erase(std::remove_if(v.begin(), v.end(), [](double x) { return !std::isfinite(x); }), v.end());
   if (v.empty()) return nan;
@@ -146,6 +159,11 @@ int run_virtual_test(const VirtualTestSpec& given, const VirtualTestOutput& out)
                                                        {"relaxation_steps", spec.static_probe->steps}}
                                                  : json()},
              {"theory_vs_m_s", spec.theory_vs_m_s ? json(*spec.theory_vs_m_s) : json()},
+             {"specimen", measures_json(spec)},
+             {"effective_density", {{"dem_factor", optional_json(spec.dem_effective_density_factor)},
+                                    {"thesis_factor", optional_json(spec.thesis_effective_density_factor)},
+                                    {"g0_dem_pa", optional_json(scaled(spec.dem_effective_density_factor, dynamic_g0))},
+                                    {"g0_thesis_pa", optional_json(scaled(spec.thesis_effective_density_factor, dynamic_g0))}}},
              {"l_over_lambda", {{"input", finite_or_null(top.l_over_lambda_input)},
                                 {"received", finite_or_null(top.l_over_lambda_received)}}},
              {"flags", top.flags},
@@ -174,6 +192,14 @@ int run_virtual_test(const VirtualTestSpec& given, const VirtualTestOutput& out)
              top.median_vs_m_s, median_fit_vs, dynamic_g0 / 1e6);
   fmt::print("  static mean-field (Voigt) G = {:.4g} MPa: dynamic G0 / static G = {:.3g}\n",
              spec.static_shear_modulus_pa / 1e6, dynamic_g0 / spec.static_shear_modulus_pa);
+  for (const auto& [name, value] : spec.specimen_measures) fmt::print("  {}: {:.5g}\n", name, value);
+  if (spec.dem_effective_density_factor)
+    fmt::print("  effective density: DEM factor {:.3g} (G0* = {:.4g} MPa){}\n", *spec.dem_effective_density_factor,
+               *spec.dem_effective_density_factor * dynamic_g0 / 1e6,
+               spec.thesis_effective_density_factor
+                   ? fmt::format(", thesis eq. 4.11 factor {:.3g} (G0* = {:.4g} MPa)", *spec.thesis_effective_density_factor,
+                                 *spec.thesis_effective_density_factor * dynamic_g0 / 1e6)
+                   : std::string());
   if (spec.static_probe)
     fmt::print("  static shear probe G = {:.4g} MPa ({}, {} relaxation steps): dynamic G0 / probe G = {:.3g}\n",
                spec.static_probe->shear_modulus_pa / 1e6, spec.static_probe->converged ? "relaxed" : "NOT relaxed",

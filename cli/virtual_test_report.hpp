@@ -12,6 +12,8 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace benderlab::cli {
 
@@ -26,6 +28,12 @@ struct VirtualTestSpec {
   std::optional<waves::StaticProbeResult> static_probe; // relaxed G from a small static shear
   double cutoff_frequency_hz = 0.0;
   std::optional<double> theory_vs_m_s;  // analytic long-wave speed, for lattices
+  // Packing measures printed and in the JSON "specimen" object (name, value; units in the name).
+  std::vector<std::pair<std::string, double>> specimen_measures;
+  // Effective density factors rho_eff / rho (thesis 4.8-4.11): from the DEM (mass fraction of
+  // rods that carry mechanical force) and from the thesis' eq. 4.11; G0* = factor x G0.
+  std::optional<double> dem_effective_density_factor;
+  std::optional<double> thesis_effective_density_factor;
   std::vector<std::string> notes;       // conventions and choices, printed and in the JSON
   // When set, the test is run twice: a probe run as specified, then this sets the pulse from the
   // probe's median Vs at the top receiver (and may add notes) before the run that is reported.

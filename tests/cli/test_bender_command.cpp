@@ -60,7 +60,8 @@ TEST_CASE("bender tests a compression hold point and reports every method", "[cl
   const std::string scene = std::string(BENDERLAB_SOURCE_DIR) + "/experiments/compression/reduced_water_ph4.toml";
   REQUIRE(run_cli("compress " + in_quotes(scene) + " --output " + in_quotes(scratch / "compress")).exit_code == 0);
   const auto snapshot = scratch / "compress" / "snapshot_hold_20kPa.h5";
-  const CliResult r = run_cli("bender " + in_quotes(snapshot) + " --layers 2 --json --output " + in_quotes(scratch / "test"));
+  const CliResult r = run_cli("bender " + in_quotes(snapshot) + " --layers 2 --permittivity 80 --json --output " +
+                              in_quotes(scratch / "test"));
   REQUIRE(r.exit_code == 0);
   const auto doc = nlohmann::json::parse(r.out);
   CHECK(doc.at("methods").size() == 7);
@@ -68,6 +69,17 @@ TEST_CASE("bender tests a compression hold point and reports every method", "[cl
   CHECK(doc.at("peak_shear_strain").get<double>() < 1e-6);
   CHECK(doc.at("static_mean_field_g_pa").get<double>() > 0.0);
   CHECK(std::filesystem::exists(scratch / "test" / "shot.csv"));
+  CHECK(std::filesystem::exists(scratch / "test" / "configuration.png"));
+  // Packing measures and the effective density (thesis eq. 4.11 at the specimen's stress).
+  const auto& specimen = doc.at("specimen");
+  const double loaded = specimen.at("force_carrying_rod_fraction").get<double>();
+  CHECK(loaded > 0.0);
+  CHECK(loaded <= 1.0);
+  CHECK(doc.at("effective_density").at("dem_factor").get<double>() == loaded);
+  const double alpha = doc.at("effective_density").at("thesis_factor").get<double>();
+  CHECK(alpha > 0.0);
+  CHECK(alpha <= 1.0);
+  CHECK(specimen.at("vertical_stress_pa").get<double>() > 0.0);
   // Progress and the relaxation go to stderr, never into the JSON on stdout.
   CHECK(r.err.find("relaxed before the test") != std::string::npos);
 }

@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# The Chapter 4 study (issue #6): for each pore fluid, prepare and load a 60-rod specimen with
+# hold points (benderlab compress), run the virtual bender test at each of the six stress levels
+# (benderlab bender --json), and tabulate Vs, G0 with bulk and effective density, the static
+# mean-field G and the packing measures (tabulate.py) into OUT/chapter4.md and OUT/chapter4.csv.
+# Two fluids run at a time (2 cores). About 20 minutes on this project's 2-core machine.
+#   experiments/chapter4/run_chapter4.sh OUT [path/to/benderlab]
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+out=${1:?usage: run_chapter4.sh OUT [benderlab]}
+benderlab=${2:-build/cli/benderlab}
+mkdir -p "$out"
+
+permittivity() {
+  case "$1" in
+    air) echo 1 ;;
+    ethanol) echo 24 ;;
+    *) echo 80 ;;
+  esac
+}
+
+one_fluid() {
+  local fluid=$1 dir="$out/$1"
+  "$benderlab" compress "experiments/chapter4/$fluid.toml" --output "$dir" > "$out/$fluid.compress.txt" 2> "$out/$fluid.log"
+  for snapshot in "$dir"/snapshot_hold_*kPa.h5 "$dir"/snapshot_load_1_64kPa.h5; do
+    local name
+    name=$(basename "$snapshot" .h5)
+    "$benderlab" bender "$snapshot" --permittivity "$(permittivity "$fluid")" --json \
+      --output "$dir/bender_${name#snapshot_}" > "$dir/bender_${name#snapshot_}.json" 2>> "$out/$fluid.log"
+  done
+  echo "chapter4: $fluid done" >&2
+}
+
+one_fluid air & one_fluid ethanol & wait
+one_fluid water_ph4 & one_fluid alkaline_water_ph9 & wait
+python3 experiments/chapter4/tabulate.py "$out"
