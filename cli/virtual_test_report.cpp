@@ -85,6 +85,30 @@ const signal::MethodResult* find_method(const signal::ShotAnalysis& a, const std
   return nullptr;
 }
 
+// How far the top receiver is from a linear response: the same test at half the amplitude, its
+// output doubled, against the full one (max difference over max |output|). A linear (elastic,
+// non-chaotic) specimen gives ~0; contacts that open, slide or rattle, and runs whose tiny
+// differences grow, give O(1).
+double linearity_error(const VirtualTestSpec& spec, const waves::VirtualShot& full) {
+  VirtualTestSpec half = spec;
+  half.test.pulse.amplitude_m *= 0.5;
+  ProgressBar bar("linearity check (half amplitude)", 100);
+  std::size_t shown = 0;
+  const waves::VirtualShot shot = waves::run_bender_test(half.state, half.system, half.test, [&](double f) {
+    const auto now = static_cast<std::size_t>(std::floor(100.0 * f));
+    if (now > shown) bar.advance(now - shown), shown = now;
+  });
+  bar.finish();
+  const auto& a = full.trace.channel("output").values;
+  const auto& b = shot.trace.channel("output").values;
+  double peak = 0.0, worst = 0.0;
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    peak = std::max(peak, std::abs(a[k]));
+    worst = std::max(worst, std::abs(a[k] - 2.0 * b[k]));
+  }
+  return peak > 0.0 ? worst / peak : nan;
+}
+
 json optional_json(const std::optional<double>& v) { return v ? finite_or_null(*v) : json(); }
 
 std::optional<double> scaled(const std::optional<double>& factor, double value) {
@@ -123,6 +147,7 @@ int run_virtual_test(const VirtualTestSpec& given, const VirtualTestOutput& out)
   }
   const Outcome o = run_and_analyse(spec, "virtual bender test");
   const signal::ShotAnalysis& top = output_analysis(spec, o);
+  const double nonlinearity = linearity_error(spec, o.shot);
   const double rho = spec.bulk_density_kg_m3;
   std::vector<double> fitted;
   for (const auto& f : o.analysis.fits) fitted.push_back(f.vs_m_s);
@@ -146,6 +171,7 @@ int run_virtual_test(const VirtualTestSpec& given, const VirtualTestOutput& out)
              {"pulse", {{"frequency_hz", f}, {"amplitude_m", spec.test.pulse.amplitude_m},
                         {"cycles", spec.test.pulse.cycles}, {"frequency_over_cutoff", f / spec.cutoff_frequency_hz}}},
              {"peak_shear_strain", o.shot.peak_shear_strain},
+             {"linearity_error", finite_or_null(nonlinearity)},
              {"time_step_s", o.shot.time_step_s},
              {"steps_per_run", o.shot.steps},
              {"wall_time_s", o.wall_time_s},
@@ -179,6 +205,8 @@ int run_virtual_test(const VirtualTestSpec& given, const VirtualTestOutput& out)
              "peak shear strain {:.2g}\n",
              spec.test.pulse.cycles, f / 1e6, f / spec.cutoff_frequency_hz, spec.cutoff_frequency_hz / 1e6,
              spec.test.pulse.amplitude_m, o.shot.peak_shear_strain);
+  fmt::print("  linearity: half the amplitude, doubled, differs from the full response by {:.2g} of its peak{}\n",
+             nonlinearity, nonlinearity > 0.1 ? " (NOT linear: the picks below are not a wave speed you can trust)" : "");
   fmt::print("  {} steps of {:.4g} s per run{}, {:.1f} s wall time\n", o.shot.steps, o.shot.time_step_s,
              spec.test.subtract_quiet_run ? " (twice: with and without the pulse)" : "", o.wall_time_s);
   fmt::print("  {:<30} {:>22} {:>30}\n", "method", "top receiver: Vs, G0", "arrival-vs-distance fit: Vs, G0");

@@ -38,6 +38,7 @@ def row(fluid, doc):
         "mechanical_contacts": spec["mechanical_contacts"],
         "long_range_interactions": spec["long_range_interactions"],
         "l_over_lambda_received": doc["l_over_lambda"]["received"],
+        "linearity_error": doc["linearity_error"],
     }
 
 
@@ -48,6 +49,15 @@ def main(out):
         for f in sorted((out / fluid).glob("bender_*.json")):
             rows.append(row(fluid, json.loads(f.read_text())))
     rows.sort(key=lambda r: (r["fluid"], r["vertical_stress_kpa"]))
+    # A hold point below the stress the preparation already reached is the same state as the
+    # next one (air: the preparation ends near 10 kPa); keep it once.
+    unique = []
+    for r in rows:
+        if unique and (unique[-1]["fluid"], unique[-1]["vertical_stress_kpa"], unique[-1]["void_ratio"]) == (
+                r["fluid"], r["vertical_stress_kpa"], r["void_ratio"]):
+            continue
+        unique.append(r)
+    rows = unique
     with open(out / "chapter4.csv", "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=list(rows[0]))
         w.writeheader()
@@ -55,7 +65,8 @@ def main(out):
     cols = list(rows[0])
     lines = ["| " + " | ".join(cols) + " |", "|" + "---|" * len(cols)]
     for r in rows:
-        lines.append("| " + " | ".join(v if isinstance(v, str) else f"{v:.4g}" for v in r.values()) + " |")
+        cells = [v if isinstance(v, str) else ("n/a" if v is None else f"{v:.4g}") for v in r.values()]
+        lines.append("| " + " | ".join(cells) + " |")
     (out / "chapter4.md").write_text("\n".join(lines) + "\n")
     print("\n".join(lines))
 
