@@ -30,8 +30,9 @@ int run_bender(const BenderArgs& a) {
   const dem::Snapshot<2> s = dem::read_snapshot<2>(a.snapshot);
   dem::System<2> specimen(a.stack > 1 ? waves::stack_specimen(dem::System<2>(s.state, s.settings), a.stack) : s.state,
                           s.settings);
-  relax_for_test(specimen);
+  const std::string relaxation = relax_for_test(specimen);
   VirtualTestSpec spec = specimen_test_spec(a.snapshot, specimen, s.settings, a.settings, a.permittivity);
+  spec.notes.push_back(relaxation);
   write_tested_configuration(specimen, a.snapshot, a.output);
   if (a.stack > 1)
     spec.notes.push_back(fmt::format("column of {} copies of the snapshot's specimen stacked along z and relaxed "

@@ -15,12 +15,21 @@
 
 namespace benderlab::cli {
 
-void relax_for_test(dem::System<2>& specimen) {
+std::string relax_for_test(dem::System<2>& specimen) {
   for (std::size_t w = 0; w < specimen.walls().size(); ++w) specimen.wall(w).motion = {};
+  dem::RelaxationSettings settings;
+  settings.max_steps = 2'000'000; // a few minutes at most; a packing held by repulsion may never get there
   StageBars bars;
-  const dem::StageReport r = dem::relax(specimen, {}, [&](double f) { bars.update("relaxation before the test", f); });
+  std::string what;
+  try {
+    const dem::StageReport r = dem::relax(specimen, settings, [&](double f) { bars.update("relaxation before the test", f); });
+    what = fmt::format("relaxed before the test: {} steps, {}", r.steps, r.why);
+  } catch (const dem::StageError& e) {
+    what = fmt::format("NOT relaxed before the test (tested as it is): {}", e.what());
+  }
   bars.finish();
-  fmt::print(stderr, "relaxed before the test: {} steps, {}\n", r.steps, r.why);
+  fmt::print(stderr, "{}\n", what);
+  return what;
 }
 
 namespace {
