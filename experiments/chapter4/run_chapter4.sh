@@ -31,6 +31,8 @@ one_fluid() {
   echo "chapter4: $fluid done" >&2
 }
 
-one_fluid air & one_fluid ethanol & wait
-one_fluid water_ph4 & one_fluid alkaline_water_ph9 & wait
+# A fluid whose preparation fails (a stage reaching its step cap) is reported and left out.
+try_fluid() { one_fluid "$1" || echo "chapter4: $1 FAILED (see $out/$1.log)" >&2; }
+try_fluid air & try_fluid ethanol & wait
+try_fluid water_ph4 & try_fluid alkaline_water_ph9 & wait
 python3 experiments/chapter4/tabulate.py "$out"
