@@ -32,14 +32,11 @@ struct Outcome {
 };
 
 Outcome run_and_analyse(const VirtualTestSpec& spec, const std::string& label) {
-  ProgressBar bar(label, 100);
-  std::size_t shown = 0;
+  StageBars bars;
   const auto started = std::chrono::steady_clock::now();
-  waves::VirtualShot shot = waves::run_bender_test(spec.state, spec.system, spec.test, [&](double f) {
-    const auto now = static_cast<std::size_t>(std::floor(100.0 * f));
-    if (now > shown) bar.advance(now - shown), shown = now;
-  });
-  bar.finish();
+  waves::VirtualShot shot =
+      waves::run_bender_test(spec.state, spec.system, spec.test, [&](double f) { bars.update(label, f); });
+  bars.finish();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   const auto settings = waves::virtual_analysis_settings(spec.bulk_density_kg_m3, spec.test.pulse.frequency_hz);
   waves::VirtualShotAnalysis analysis = waves::analyse_virtual_shot(shot, spec.test.receivers, settings);
@@ -92,13 +89,10 @@ const signal::MethodResult* find_method(const signal::ShotAnalysis& a, const std
 double linearity_error(const VirtualTestSpec& spec, const waves::VirtualShot& full) {
   VirtualTestSpec half = spec;
   half.test.pulse.amplitude_m *= 0.5;
-  ProgressBar bar("linearity check (half amplitude)", 100);
-  std::size_t shown = 0;
-  const waves::VirtualShot shot = waves::run_bender_test(half.state, half.system, half.test, [&](double f) {
-    const auto now = static_cast<std::size_t>(std::floor(100.0 * f));
-    if (now > shown) bar.advance(now - shown), shown = now;
-  });
-  bar.finish();
+  StageBars bars;
+  const waves::VirtualShot shot = waves::run_bender_test(
+      half.state, half.system, half.test, [&](double f) { bars.update("linearity check (half amplitude)", f); });
+  bars.finish();
   const auto& a = full.trace.channel("output").values;
   const auto& b = shot.trace.channel("output").values;
   double peak = 0.0, worst = 0.0;
