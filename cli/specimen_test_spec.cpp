@@ -104,7 +104,7 @@ VirtualTestSpec specimen_test_spec(const std::string& title, const dem::System<2
       "no static shear probe: between fixed side walls a simple shear pushes the rods into the walls (measured "
       "1695 MPa on the built-in specimen, 3.7x the Voigt bound): it needs a laterally periodic specimen",
       "rods are ~10 um long: a wavelength of a few rod lengths makes this a near-field, dispersive test "
-      "(issue #6: taller specimens are not built yet)"};
+      "(a taller column: benderlab bender SNAPSHOT --stack N)"};
   spec.retune = [plan, settings](VirtualTestSpec& tuned, double probe_vs) {
     waves::SpecimenBenderPlan p = plan;
     const bool capped = waves::tune_pulse(p, probe_vs, settings.travel_times, settings.max_cutoff_fraction, settings);
