@@ -6,6 +6,7 @@
 #include "xy_plot.hpp"
 
 #include "benderlab/signal/io/trace_csv_writer.hpp"
+#include "benderlab/waves/shot_file.hpp"
 #include "benderlab/waves/virtual_shot_analysis.hpp"
 
 #include <fmt/core.h>
@@ -150,9 +151,10 @@ int run_virtual_test(const VirtualTestSpec& given, const VirtualTestOutput& out)
   const double f = spec.test.pulse.frequency_hz;
 
   fs::create_directories(out.directory);
-  const fs::path csv = out.directory / "shot.csv", shot_png = out.directory / "shot.png",
-                 arrivals_png = out.directory / "arrivals.png";
+  const fs::path csv = out.directory / "shot.csv", h5 = out.directory / "shot.h5",
+                 shot_png = out.directory / "shot.png", arrivals_png = out.directory / "arrivals.png";
   signal::io::write_trace_csv(o.shot.trace, csv);
+  waves::write_shot_file(o.shot, h5);
   write_shot_plot({spec.title, &o.shot.trace, &top.processed, "input", "output", pick_marks(top)}, shot_png);
   write_arrival_plot(spec, o, arrivals_png);
 
@@ -188,7 +190,7 @@ int run_virtual_test(const VirtualTestSpec& given, const VirtualTestOutput& out)
                                 {"received", finite_or_null(top.l_over_lambda_received)}}},
              {"flags", top.flags},
              {"notes", spec.notes},
-             {"files", {csv.string(), shot_png.string(), arrivals_png.string()}}};
+             {"files", {csv.string(), h5.string(), shot_png.string(), arrivals_png.string()}}};
     std::cout << doc.dump(2) << "\n";
     return 0;
   }
@@ -236,7 +238,8 @@ int run_virtual_test(const VirtualTestSpec& given, const VirtualTestOutput& out)
     for (const auto& fl : top.flags) flags += " " + fl;
     fmt::print("  flags:{}\n", flags);
   }
-  fmt::print("wrote {}\nwrote {}\nwrote {}\n", csv.string(), shot_png.string(), arrivals_png.string());
+  fmt::print("wrote {}\nwrote {}\nwrote {}\nwrote {}\n", csv.string(), h5.string(), shot_png.string(),
+             arrivals_png.string());
   return 0;
 }
 

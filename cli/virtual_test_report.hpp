@@ -2,7 +2,8 @@
 // The output of a virtual bender-element test, shared by `benderlab run` and `benderlab bender`:
 // runs the planned test with a progress bar, analyses every receiver with every method, fits
 // arrival time against distance, prints Vs and G0 by method (or one JSON object), and writes
-// DIR/shot.csv (a scope-like table `benderlab analyse` reads), DIR/shot.png (input and top
+// DIR/shot.csv (a scope-like table `benderlab analyse` reads), DIR/shot.h5 (the same signals and
+// the receiver distances, waves/shot_file.hpp), DIR/shot.png (input and top
 // receiver with every pick) and DIR/arrivals.png (arrival time against distance per method).
 #include "benderlab/dem/system.hpp"
 #include "benderlab/waves/bender_test.hpp"

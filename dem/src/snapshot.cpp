@@ -1,10 +1,10 @@
 #include "benderlab/dem/snapshot.hpp"
 
 #include "benderlab/version.hpp"
+#include "hdf5_atomic_file.hpp"
 #include "hdf5_fields.hpp"
 #include "xdmf.hpp"
 
-#include <unistd.h>
 
 #include <fstream>
 #include <stdexcept>
@@ -194,28 +194,18 @@ template <int D> void write_xdmf_beside(const std::filesystem::path& file, const
 
 template <int D>
 void write_snapshot(const std::filesystem::path& file, const System<D>& system, const SystemSettings& settings) {
-  const std::filesystem::path temporary = file.string() + ".tmp-" + std::to_string(::getpid());
-  const hdf5::QuietErrors quiet;
   try {
     const SceneState<D> state = system.state();
     SystemSettings realised = settings;
     realised.time_step_s = system.time_step_s();
-    {
-      hdf5::Handle out = hdf5::create_file(temporary);
-      const FieldWriter root(out.get(), "/");
-      write_header(out.get(), D);
+    hdf5::write_file_atomically(file, [&](hid_t out) {
+      const FieldWriter root(out, "/");
+      write_header(out, D);
       visit_scene<D>(root, state);
       visit_settings(root.group("settings"), std::as_const(realised));
-      out.close("cannot complete the HDF5 file");
-    }
-    std::error_code error;
-    std::filesystem::rename(temporary, file, error);
-    if (error) throw std::runtime_error("cannot rename '" + temporary.string() + "' to it: " + error.message());
+    });
     write_xdmf_beside(file, state);
   } catch (const std::exception& e) {
-    // The HDF5 file was closed when its handle went out of scope, so the name can go.
-    std::error_code ignored;
-    std::filesystem::remove(temporary, ignored);
     throw std::runtime_error("cannot write snapshot '" + file.string() + "': " + e.what());
   }
 }

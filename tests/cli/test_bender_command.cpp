@@ -36,7 +36,7 @@ TEST_CASE("run on the hexagonal lattice gives the analytic Vs and a CSV that ana
   CHECK(doc.at("median_arrival_fit_vs_m_s").get<double>() == Approx(theory).epsilon(0.01));
   CHECK(doc.at("peak_shear_strain").get<double>() < 1e-6);
   CHECK(doc.at("pulse").at("frequency_over_cutoff").get<double>() < 0.2);
-  for (const char* f : {"shot.csv", "shot.png", "arrivals.png"}) CHECK(std::filesystem::exists(scratch / f));
+  for (const char* f : {"shot.csv", "shot.h5", "shot.png", "arrivals.png"}) CHECK(std::filesystem::exists(scratch / f));
   // Static and dynamic agree on a lattice: G from the static probe against rho c^2.
   const double rho_c2 = doc.at("bulk_density_kg_m3").get<double>() * theory * theory;
   CHECK(doc.at("static_probe").at("g_pa").get<double>() == Approx(rho_c2).epsilon(0.02));
