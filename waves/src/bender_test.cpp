@@ -1,5 +1,7 @@
 #include "benderlab/waves/bender_test.hpp"
 
+#include "held_layers.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -43,12 +45,6 @@ void check(const dem::SceneState<2>& state, const BenderTestSettings& s) {
     throw std::invalid_argument("bender test force wall " + std::to_string(*s.force_wall) + " does not exist");
 }
 
-double mean_height_m(const dem::Particles<2>& p, const Ids& spheres) {
-  double sum = 0.0;
-  for (std::uint32_t i : spheres) sum += p.position[i].y();
-  return sum / static_cast<double>(spheres.size());
-}
-
 // Displacement along `axis` from the start position, nearest periodic image.
 double displacement_m(const dem::Box<2>& box, int axis, double now, double start) {
   double d = now - start;
@@ -66,18 +62,11 @@ struct Recording {
   std::vector<double> wall_force_n;
 };
 
-Recording run_once(const dem::SceneState<2>& state, const dem::SystemSettings& system_settings,
-                   const BenderTestSettings& s, bool with_pulse, std::uint64_t steps, std::uint64_t per_sample,
-                   const std::function<void(std::uint64_t)>& on_step) {
-  dem::System<2> system(state, system_settings);
+Recording run_once(dem::System<2> system, const BenderTestSettings& s, bool with_pulse, std::uint64_t steps,
+                   std::uint64_t per_sample, const std::function<void(std::uint64_t)>& on_step) {
   const int axis = static_cast<int>(s.axis);
   dem::Particles<2>& p = system.mutable_particles();
-  for (std::uint32_t i : s.transmitter) {
-    p.inverse_mass[i] = 0.0;
-    p.inverse_inertia[i] = 0.0;
-    p.velocity[i].setZero();
-    p.angular_velocity[i] = 0.0;
-  }
+  for (std::uint32_t i : s.transmitter) hold(p, i);
   const auto start = p.position; // copy: receivers' reference positions
   const double dt = system.time_step_s();
   const double t_begin = system.time_s();
@@ -143,8 +132,8 @@ VirtualShot run_bender_test(const dem::SceneState<2>& state, const dem::SystemSe
       throw std::invalid_argument("receiver '" + r.name + "' is not above the transmitter (mean height " +
                                   std::to_string(distance.back()) + " m above it)");
   }
-  // The time step comes from the scene; a throw-away system chooses it the same way the runs do.
-  const double dt = dem::System<2>(state, system_settings).time_step_s();
+  dem::System<2> driven(state, system_settings); // its time step sets the sampling
+  const double dt = driven.time_step_s();
   const double sample_interval = 1.0 / (s.pulse.frequency_hz * s.samples_per_period);
   const auto per_sample = std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::floor(sample_interval / dt)));
   const auto steps = static_cast<std::uint64_t>(std::ceil(s.duration_s / dt / static_cast<double>(per_sample))) * per_sample;
@@ -157,9 +146,10 @@ VirtualShot run_bender_test(const dem::SceneState<2>& state, const dem::SystemSe
         progress((static_cast<double>(run) * steps + static_cast<double>(k)) / (runs * static_cast<double>(steps)));
     };
   };
-  Recording rec = run_once(state, system_settings, s, true, steps, per_sample, on_step_of(0));
+  Recording rec = run_once(std::move(driven), s, true, steps, per_sample, on_step_of(0));
   if (s.subtract_quiet_run) {
-    const Recording quiet = run_once(state, system_settings, s, false, steps, per_sample, on_step_of(1));
+    const Recording quiet =
+        run_once(dem::System<2>(state, system_settings), s, false, steps, per_sample, on_step_of(1));
     for (std::size_t r = 0; r < rec.displacement_m.size(); ++r) {
       for (std::size_t t = 0; t < rec.displacement_m[r].size(); ++t) {
         rec.displacement_m[r][t] -= quiet.displacement_m[r][t];

@@ -1,6 +1,7 @@
 #include "benderlab/waves/static_shear_probe.hpp"
 
 #include "benderlab/dem/energies.hpp"
+#include "held_layers.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -12,12 +13,6 @@ namespace benderlab::waves {
 namespace {
 
 using Ids = std::vector<std::uint32_t>;
-
-double mean_height_m(const dem::Particles<2>& p, const Ids& layer) {
-  double sum = 0.0;
-  for (std::uint32_t i : layer) sum += p.position[i].y();
-  return sum / static_cast<double>(layer.size());
-}
 
 void check(const dem::SceneState<2>& state, const Ids& bottom, const Ids& top, double width, double thickness,
            const StaticProbeSettings& s) {
@@ -45,13 +40,6 @@ struct Relaxed {
 
 double spring_energy_j(const dem::Energies& e) {
   return e.normal_elastic_j + e.tangential_elastic_j + e.rolling_elastic_j + e.bond_j;
-}
-
-void hold(dem::Particles<2>& p, std::uint32_t i) {
-  p.inverse_mass[i] = 0.0;
-  p.inverse_inertia[i] = 0.0;
-  p.velocity[i].setZero();
-  p.angular_velocity[i] = 0.0;
 }
 
 void release(dem::Particles<2>& p, std::uint32_t i) {
