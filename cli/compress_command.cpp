@@ -2,10 +2,13 @@
 // it one-dimensionally along the scene's path (thesis 3.4-3.5, Figures 3.7-3.17; the scene format
 // is docs/scene-format.md, "Compression scenes"). Writes DIR/curve.csv, DIR/e_log_stress.png,
 // configuration pictures at the end of preparation and of every leg, snapshots at those states
-// and at the hold points, and a summary (e0, Cc / Cs per leg) on stdout.
+// and at the hold points, and a summary (e0, Cc / Cs per leg) on stdout. Ctrl-C (or SIGTERM, or
+// --stop-after-steps) stops it with a checkpoint that --resume goes on from.
 #include "atomic_file.hpp"
 #include "command.hpp"
+#include "compression_checkpoint_file.hpp"
 #include "configuration_plot.hpp"
+#include "interrupt_request.hpp"
 #include "progress_bar.hpp"
 #include "xy_plot.hpp"
 
@@ -17,9 +20,13 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <memory>
+#include <optional>
+#include <sstream>
 
 namespace benderlab::cli {
 namespace {
@@ -34,8 +41,9 @@ struct CompressArgs {
   std::string scene;
   std::string output;
   bool json_output = false;
+  bool resume = false;
+  std::uint64_t stop_after_steps = 0; // 0: run to the end
 };
-
 
 std::string curve_csv(const std::vector<CompressionRecord>& records) {
   std::string csv =
@@ -93,71 +101,147 @@ std::string fit_text(const experiments::LegFit& f) {
                      index_name(f.direction), f.index, f.low_pa / 1e3, f.high_pa / 1e3, f.points);
 }
 
+std::string file_text(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+fs::path snapshot_path(const fs::path& dir, const experiments::Milestone& m) {
+  return dir / ("snapshot_" + m.name + ".h5");
+}
+
+fs::path configuration_path(const fs::path& dir, const experiments::Milestone& m) {
+  return dir / ("configuration_" + m.name + ".png");
+}
+
+// The checkpoint in DIR, checked against the scene it must continue.
+CompressionCheckpointFile checkpoint_to_resume(const fs::path& dir, const experiments::CompressionScene& scene,
+                                               const std::string& scene_text) {
+  CompressionCheckpointFile saved = read_checkpoint_file(checkpoint_json_path(dir));
+  if (saved.scene_text != scene_text) {
+    throw std::runtime_error(scene.file.string() + ": the scene has changed since the run in " + dir.string() +
+                             " was interrupted; run it again without --resume (or restore the scene file)");
+  }
+  return saved;
+}
+
+json summary_json(const experiments::CompressionScene& scene, const experiments::CompressionResult& result,
+                  const fs::path& dir, double run_time_s, const json& resumed_at_step) {
+  json milestones = json::array();
+  json files = json::array();
+  for (const experiments::Milestone& m : result.milestones) {
+    const CompressionRecord& r = result.records[m.record];
+    json entry{{"name", m.name}, {"step", r.step}, {"snapshot", snapshot_path(dir, m).string()}};
+    files.push_back(snapshot_path(dir, m).string());
+    if (m.kind != MilestoneKind::hold) {
+      entry["configuration"] = configuration_path(dir, m).string();
+      files.push_back(configuration_path(dir, m).string());
+    }
+    entry["void_ratio"] = r.void_ratio;
+    entry["vertical_stress_pa"] = r.vertical_stress_pa;
+    milestones.push_back(std::move(entry));
+  }
+  json fits = json::array();
+  for (const auto& f : result.fits) fits.push_back(fit_json(f));
+  files.push_back((dir / "curve.csv").string());
+  if (!result.interrupted) files.push_back((dir / "e_log_stress.png").string());
+  return {{"scene", scene.file.string()},
+          {"title", scene.title},
+          {"time_step_s", result.time_step_s},
+          {"steps", result.records.back().step},
+          {"run_time_s", run_time_s},
+          {"resumed_at_step", resumed_at_step},
+          {"interrupted", result.interrupted},
+          {"initial_void_ratio", result.initial_void_ratio},
+          {"fits", fits},
+          {"milestones", milestones},
+          {"files", files}};
+}
+
+std::string summary_text(const experiments::CompressionScene& scene, const experiments::CompressionResult& result,
+                         const json& summary, double run_time_s) {
+  std::string text;
+  if (!result.interrupted) {
+    text = fmt::format("{}: e0 = {:.4f} after preparation; {} steps of {:.4g} s in {:.1f} s\n", scene.title,
+                       result.initial_void_ratio, result.records.back().step, result.time_step_s, run_time_s);
+  }
+  for (const auto& f : result.fits) text += fit_text(f);
+  for (const json& f : summary["files"]) text += "wrote " + f.get<std::string>() + "\n";
+  return text;
+}
+
 int run_compress(const CompressArgs& a) {
   const experiments::CompressionScene scene = experiments::load_compression_scene(a.scene);
+  const std::string scene_text = file_text(a.scene);
   const fs::path dir(a.output);
+  std::optional<CompressionCheckpointFile> resumed;
+  std::optional<dem::Snapshot<2>> resumed_state;
+  if (a.resume) {
+    resumed = checkpoint_to_resume(dir, scene, scene_text);
+    resumed_state = dem::read_snapshot<2>(checkpoint_snapshot_path(dir));
+  }
   fs::create_directories(dir);
+  if (!a.resume) { // a checkpoint of an earlier run here would not fit this one
+    fs::remove(checkpoint_json_path(dir));
+    fs::remove(checkpoint_snapshot_path(dir));
+  }
 
-  json milestones = json::array();
-  std::vector<fs::path> written;
   // Snapshots and pictures are written as the run reaches them, so a long run that fails later
   // keeps what it had (each file under a temporary name, renamed when complete).
   const auto keep = [&](const experiments::Milestone& m, const dem::System<2>& system) {
-    const fs::path snapshot = dir / ("snapshot_" + m.name + ".h5");
-    dem::write_snapshot(snapshot, system, scene.system);
-    written.push_back(snapshot);
-    json entry{{"name", m.name}, {"step", system.step_count()}, {"snapshot", snapshot.string()}};
-    if (m.kind != MilestoneKind::hold) {
-      const fs::path png = dir / ("configuration_" + m.name + ".png");
-      write_configuration_plot(system, scene.title + ": " + m.name, png);
-      written.push_back(png);
-      entry["configuration"] = png.string();
-    }
-    milestones.push_back(std::move(entry));
+    dem::write_snapshot(snapshot_path(dir, m), system, scene.system);
+    if (m.kind != MilestoneKind::hold) write_configuration_plot(system, scene.title + ": " + m.name, configuration_path(dir, m));
+  };
+  const InterruptRequest interrupt;
+  experiments::CompressionControl control;
+  control.stop_requested = [&](const dem::System<2>& system) {
+    return interrupt.requested() || (a.stop_after_steps > 0 && system.step_count() >= a.stop_after_steps);
+  };
+  std::uint64_t stopped_at_step = 0;
+  control.on_interrupt = [&](const experiments::CompressionCheckpoint& checkpoint, const dem::System<2>& system) {
+    stopped_at_step = system.step_count();
+    // The snapshot first: the JSON file is what --resume looks for.
+    dem::write_snapshot(checkpoint_snapshot_path(dir), system, scene.system);
+    write_checkpoint_file(checkpoint_json_path(dir), {scene_text, checkpoint});
   };
   StageBars bars;
+  const auto progress = [&](const std::string& stage, double f) { bars.update(stage, f); };
   const auto started = std::chrono::steady_clock::now();
   const experiments::CompressionResult result =
-      experiments::run_compression(scene, [&](const std::string& stage, double f) { bars.update(stage, f); }, keep);
+      resumed ? experiments::resume_compression(scene, resumed->checkpoint, *resumed_state, progress, keep, control)
+              : experiments::run_compression(scene, progress, keep, control);
   bars.finish();
   const double run_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
 
-  const fs::path csv = dir / "curve.csv";
-  write_file_atomically(csv, curve_csv(result.records));
-  const fs::path plot = dir / "e_log_stress.png";
-  write_curve_plot(scene, result, plot);
-  written.push_back(csv);
-  written.push_back(plot);
-
-  for (std::size_t k = 0; k < result.milestones.size(); ++k) {
-    const CompressionRecord& r = result.records[result.milestones[k].record];
-    milestones[k]["void_ratio"] = r.void_ratio;
-    milestones[k]["vertical_stress_pa"] = r.vertical_stress_pa;
+  write_file_atomically(dir / "curve.csv", curve_csv(result.records));
+  if (!result.interrupted) {
+    write_curve_plot(scene, result, dir / "e_log_stress.png");
+    // Finished: nothing is left to resume.
+    fs::remove(checkpoint_json_path(dir));
+    fs::remove(checkpoint_snapshot_path(dir));
+  }
+  const json resumed_at_step = resumed ? json(resumed_state->state.step) : json();
+  json summary = summary_json(scene, result, dir, run_time_s, resumed_at_step);
+  if (result.interrupted) {
+    summary["steps"] = stopped_at_step;
+    summary["checkpoint"] = checkpoint_json_path(dir).string();
+    summary["files"].push_back(checkpoint_json_path(dir).string());
+    summary["files"].push_back(checkpoint_snapshot_path(dir).string());
   }
   if (a.json_output) {
-    json fits = json::array();
-    for (const auto& f : result.fits) fits.push_back(fit_json(f));
-    json files = json::array();
-    for (const fs::path& f : written) files.push_back(f.string());
-    std::cout << json{{"scene", scene.file.string()},
-                      {"title", scene.title},
-                      {"time_step_s", result.time_step_s},
-                      {"steps", result.records.back().step},
-                      {"run_time_s", run_time_s},
-                      {"initial_void_ratio", result.initial_void_ratio},
-                      {"fits", fits},
-                      {"milestones", milestones},
-                      {"files", files}}
-                     .dump(2)
-              << "\n";
-    return 0;
+    std::cout << summary.dump(2) << "\n";
+  } else {
+    std::cout << summary_text(scene, result, summary, run_time_s);
   }
-  std::string text = fmt::format("{}: e0 = {:.4f} after preparation; {} steps of {:.4g} s in {:.1f} s\n",
-                                 scene.title, result.initial_void_ratio, result.records.back().step,
-                                 result.time_step_s, run_time_s);
-  for (const auto& f : result.fits) text += fit_text(f);
-  for (const fs::path& f : written) text += "wrote " + f.string() + "\n";
-  std::cout << text;
+  if (result.interrupted) {
+    std::cerr << fmt::format("compress: stopped at step {} ({}); go on with: benderlab compress {} --output {} --resume\n",
+                             stopped_at_step, interrupt.requested() ? "interrupted by signal " + std::to_string(interrupt.signal_number())
+                                                   : "--stop-after-steps " + std::to_string(a.stop_after_steps),
+                             a.scene, a.output);
+    return interrupt.requested() ? 128 + interrupt.signal_number() : 0;
+  }
   return 0;
 }
 
@@ -174,6 +258,13 @@ Command compress_command() {
             sub.add_option("--output", a->output, "Folder for curve.csv, the pictures and snapshots (created if missing)")
                 ->required();
             sub.add_flag("--json", a->json_output, "Print one JSON object on stdout");
+            sub.add_flag("--resume", a->resume,
+                         "Go on with the run in --output that Ctrl-C or --stop-after-steps stopped "
+                         "(its interrupted.json and snapshot_interrupted.h5)");
+            sub.add_option("--stop-after-steps", a->stop_after_steps,
+                           "Stop as Ctrl-C does once the run has passed this time step (counted from the gas), "
+                           "writing a checkpoint for --resume: splits a long run into sessions")
+                ->check(CLI::PositiveNumber);
             return [a] { return run_compress(*a); };
           }};
 }

@@ -135,7 +135,7 @@ StageReport compress_isotropically(System<2>& system, const IsotropicCompression
   require_positive_count(settings.max_steps, stage, "max steps");
   system.set_background_damping(settings.background_damping_kg_s);
   set_wall_speeds(system, settings.wall_speed_m_s, settings.wall_speed_m_s);
-  add_affine_velocity(system, 1.0);
+  if (!settings.affine_velocity_given) add_affine_velocity(system, 1.0);
   const auto stop_moving = [&] {
     add_affine_velocity(system, -1.0); // at the walls' speeds, so before they stop
     set_wall_speeds(system, 0.0, 0.0);

@@ -55,20 +55,26 @@ CompressionRecord measure(const System<2>& system, const std::string& stage) {
   return r;
 }
 
-// Takes a record every `every` steps when asked often enough, and one whenever told to.
+// Takes a record every `every` steps when asked often enough, and one whenever told to. The next
+// record is due at the first multiple of `every` after the last one taken, so a resumed run records
+// where the uninterrupted one did.
 class Recorder {
 public:
-  Recorder(std::uint64_t every, std::vector<CompressionRecord>& records) : every_(every), records_(records) {}
+  Recorder(std::uint64_t every, std::vector<CompressionRecord>& records) : every_(every), records_(records) {
+    if (!records_.empty()) next_ = after(records_.back().step);
+  }
   void when_due(const System<2>& system, const std::string& stage) {
     if (system.step_count() >= next_) take(system, stage);
   }
   std::size_t take(const System<2>& system, const std::string& stage) {
     records_.push_back(measure(system, stage));
-    next_ = system.step_count() - system.step_count() % every_ + every_;
+    next_ = after(system.step_count());
     return records_.size() - 1;
   }
 
 private:
+  std::uint64_t after(std::uint64_t step) const { return step - step % every_ + every_; }
+
   std::uint64_t every_;
   std::uint64_t next_ = 0;
   std::vector<CompressionRecord>& records_;
@@ -79,7 +85,8 @@ double controlled_stress_pa(const CompressionRecord& r, LegDirection direction) 
   return dem::controlled_stress_pa(r.top_stress_pa, r.bottom_stress_pa, direction == LegDirection::load);
 }
 
-// Records [first, last] of one leg, the first being where it started.
+// Records [first, last] of one leg, the first being where it started (the end of preparation or
+// of the leg before).
 struct LegRecords {
   std::size_t first = 0;
   std::size_t last = 0;
@@ -138,83 +145,199 @@ std::string leg_name(const std::vector<OedometerLeg>& path, std::size_t index) {
          kpa_text(leg.target_stress_pa);
 }
 
-CompressionResult run_compression(const CompressionScene& scene, const CompressionProgress& progress,
-                                  const MilestoneCallback& on_milestone) {
-  CompressionResult result;
-  Recorder recorder(scene.record_every_steps, result.records);
-  System<2> system(dem::generate_gas(scene.parameters, scene.specimen), scene.system);
-  result.time_step_s = system.time_step_s();
-  const auto milestone = [&](std::string name, MilestoneKind kind, std::size_t record) {
-    result.milestones.push_back({std::move(name), kind, record});
-    if (on_milestone) on_milestone(result.milestones.back(), system);
-  };
-  const auto report = [&](const std::string& stage, double fraction) {
-    if (progress) progress(stage, fraction);
-  };
-  const auto stage_callback = [&](const std::string& stage) {
-    return [&, stage](double fraction) {
-      recorder.when_due(system, stage);
+namespace {
+
+// One stage of a run, in order: isotropic compression, relaxation, then the stops of the path.
+struct PlannedStage {
+  enum class Kind { isotropic, relaxation, stop } kind = Kind::isotropic;
+  std::size_t leg = 0;     // stops: the leg, its target or a hold point below it
+  double target_pa = 0.0;
+  bool ends_leg = false;
+};
+
+std::vector<PlannedStage> plan_stages(const CompressionScene& scene) {
+  std::vector<PlannedStage> plan{{PlannedStage::Kind::isotropic}, {PlannedStage::Kind::relaxation}};
+  for (std::size_t k = 0; k < scene.path.size(); ++k) {
+    for (double h : scene.hold_points_pa) { // below the target; one at the target is the leg's end
+      if (loading_leg_holding(scene.path, h) == k && h < scene.path[k].target_stress_pa) {
+        plan.push_back({PlannedStage::Kind::stop, k, h, false});
+      }
+    }
+    plan.push_back({PlannedStage::Kind::stop, k, scene.path[k].target_stress_pa, true});
+  }
+  return plan;
+}
+
+// Thrown from a stage's progress callback when the control asks to stop.
+struct StopRequested {};
+
+class Runner {
+public:
+  Runner(const CompressionScene& scene, System<2>& system, CompressionResult& result,
+         const CompressionProgress& progress, const MilestoneCallback& on_milestone, const CompressionControl& control)
+      : scene_(scene), system_(system), result_(result), recorder_(scene.record_every_steps, result.records),
+        progress_(progress), on_milestone_(on_milestone), control_(control), plan_(plan_stages(scene)) {}
+
+  std::size_t stages() const { return plan_.size(); }
+
+  // Runs stages [first, end); `resumed_from_pa` is the start stress of `first` when it is resumed.
+  void run(std::size_t first, const double* resumed_from_pa) {
+    for (std::size_t p = first; p < plan_.size(); ++p) {
+      const bool resumed = p == first && resumed_from_pa != nullptr;
+      stage_from_pa_ = resumed ? *resumed_from_pa : 0.0;
+      try {
+        run_stage(p, resumed);
+      } catch (const StopRequested&) {
+        const CompressionCheckpoint checkpoint{p, stage_from_pa_, result_};
+        if (control_.on_interrupt) control_.on_interrupt(checkpoint, system_);
+        result_.interrupted = true;
+        return;
+      }
+    }
+    fit_legs();
+  }
+
+private:
+  void run_stage(std::size_t p, bool resumed) {
+    const PlannedStage& planned = plan_[p];
+    switch (planned.kind) {
+    case PlannedStage::Kind::isotropic: {
+      if (!resumed) recorder_.take(system_, "gas");
+      dem::IsotropicCompressionSettings settings = scene_.isotropic;
+      settings.affine_velocity_given = resumed;
+      dem::compress_isotropically(system_, settings, stage_callback("isotropic_compression"));
+      recorder_.take(system_, "isotropic_compression");
+      return;
+    }
+    case PlannedStage::Kind::relaxation: {
+      dem::relax(system_, scene_.relaxation, stage_callback("relaxation"));
+      const std::size_t prepared = recorder_.take(system_, "relaxation");
+      result_.initial_void_ratio = result_.records[prepared].void_ratio;
+      milestone("preparation", MilestoneKind::preparation, prepared);
+      return;
+    }
+    case PlannedStage::Kind::stop:
+      run_stop(planned, resumed);
+      return;
+    }
+  }
+
+  void run_stop(const PlannedStage& planned, bool resumed) {
+    const OedometerLeg& leg = scene_.path[planned.leg];
+    const std::string name = leg_name(scene_.path, planned.leg);
+    const LegDirection direction = leg.direction;
+    const double leg_from = controlled_stress_pa(result_.records[leg_start_record()], direction);
+    if (!resumed) stage_from_pa_ = controlled_stress_pa(result_.records.back(), direction);
+    const double from = stage_from_pa_;
+    const bool due = direction == LegDirection::load ? from < planned.target_pa : from > planned.target_pa;
+    if (resumed || due) {
+      dem::OneDimensionalSettings stage = scene_.oedometer;
+      stage.progress_interval_steps = std::min(stage.progress_interval_steps, scene_.record_every_steps);
+      stage.target_stress_pa = planned.target_pa;
+      const auto to_leg = [&](double fraction) {
+        recorder_.when_due(system_, name);
+        report(name, leg_fraction(fraction, from, planned.target_pa, leg_from, leg.target_stress_pa));
+      };
+      if (direction == LegDirection::load) {
+        dem::load_to_stress(system_, stage, to_leg);
+      } else {
+        dem::unload_to_stress(system_, stage, to_leg);
+      }
+    }
+    const std::size_t at = recorder_.take(system_, name);
+    if (!planned.ends_leg) {
+      milestone("hold_" + kpa_text(planned.target_pa), MilestoneKind::hold, at);
+      return;
+    }
+    milestone(name, direction == LegDirection::load ? MilestoneKind::load_end : MilestoneKind::unload_end, at);
+    for (double h : scene_.hold_points_pa) {
+      if (loading_leg_holding(scene_.path, h) == planned.leg && h == leg.target_stress_pa) {
+        milestone("hold_" + kpa_text(h), MilestoneKind::hold, at);
+      }
+    }
+  }
+
+  // The record where the running leg started: the last end of preparation or of a leg.
+  std::size_t leg_start_record() const {
+    for (auto m = result_.milestones.rbegin(); m != result_.milestones.rend(); ++m) {
+      if (m->kind != MilestoneKind::hold) return m->record;
+    }
+    throw std::logic_error("compression run: a leg before the end of preparation");
+  }
+
+  std::function<void(double)> stage_callback(const std::string& stage) {
+    return [this, stage](double fraction) {
+      recorder_.when_due(system_, stage);
       report(stage, fraction);
     };
-  };
+  }
 
-  recorder.take(system, "gas");
-  dem::compress_isotropically(system, scene.isotropic, stage_callback("isotropic_compression"));
-  recorder.take(system, "isotropic_compression");
-  dem::relax(system, scene.relaxation, stage_callback("relaxation"));
-  const std::size_t prepared = recorder.take(system, "relaxation");
-  result.initial_void_ratio = result.records[prepared].void_ratio;
-  milestone("preparation", MilestoneKind::preparation, prepared);
+  void report(const std::string& stage, double fraction) {
+    if (progress_) progress_(stage, fraction);
+    if (control_.stop_requested && control_.stop_requested(system_)) throw StopRequested{};
+  }
 
-  dem::OneDimensionalSettings stage = scene.oedometer;
-  stage.progress_interval_steps = std::min(stage.progress_interval_steps, scene.record_every_steps);
-  std::vector<LegRecords> legs;
-  for (std::size_t k = 0; k < scene.path.size(); ++k) {
-    const OedometerLeg& leg = scene.path[k];
-    const std::string name = leg_name(scene.path, k);
-    std::vector<double> holds; // below the target; one at the target is the leg's end
-    for (double h : scene.hold_points_pa) {
-      if (loading_leg_holding(scene.path, h) == k && h < leg.target_stress_pa) holds.push_back(h);
+  void milestone(std::string name, MilestoneKind kind, std::size_t record) {
+    result_.milestones.push_back({std::move(name), kind, record});
+    if (on_milestone_) on_milestone_(result_.milestones.back(), system_);
+  }
+
+  void fit_legs() {
+    std::vector<LegRecords> legs;
+    std::size_t first = 0;
+    for (const Milestone& m : result_.milestones) {
+      if (m.kind == MilestoneKind::preparation) first = m.record;
+      if (m.kind != MilestoneKind::load_end && m.kind != MilestoneKind::unload_end) continue;
+      legs.push_back({first, m.record});
+      first = m.record;
     }
-    LegRecords records{result.records.size() - 1, 0};
-    const double leg_from = controlled_stress_pa(result.records.back(), leg.direction);
-    std::vector<double> stops = holds;
-    stops.push_back(leg.target_stress_pa);
-    for (std::size_t s = 0; s < stops.size(); ++s) {
-      const double from = controlled_stress_pa(result.records.back(), leg.direction);
-      const bool due = leg.direction == LegDirection::load ? from < stops[s] : from > stops[s];
-      if (due) {
-        stage.target_stress_pa = stops[s];
-        const auto to_leg = [&, from, to = stops[s]](double fraction) {
-          recorder.when_due(system, name);
-          report(name, leg_fraction(fraction, from, to, leg_from, leg.target_stress_pa));
-        };
-        if (leg.direction == LegDirection::load) {
-          dem::load_to_stress(system, stage, to_leg);
-        } else {
-          dem::unload_to_stress(system, stage, to_leg);
-        }
-      }
-      const std::size_t at = recorder.take(system, name);
-      if (s + 1 < stops.size()) milestone("hold_" + kpa_text(stops[s]), MilestoneKind::hold, at);
-    }
-    records.last = result.records.size() - 1;
-    legs.push_back(records);
-    milestone(name, leg.direction == LegDirection::load ? MilestoneKind::load_end : MilestoneKind::unload_end,
-              records.last);
-    for (double h : scene.hold_points_pa) {
-      if (loading_leg_holding(scene.path, h) == k && h == leg.target_stress_pa) {
-        milestone("hold_" + kpa_text(h), MilestoneKind::hold, records.last);
-      }
+    double preconsolidation_pa = 0.0;
+    for (std::size_t k = 0; k < legs.size(); ++k) {
+      result_.fits.push_back(fit_leg(result_.records, legs[k], preconsolidation_pa, leg_name(scene_.path, k),
+                                     scene_.path[k].direction));
+      preconsolidation_pa = std::max(preconsolidation_pa, result_.records[legs[k].last].vertical_stress_pa);
     }
   }
 
-  double preconsolidation_pa = 0.0;
-  for (std::size_t k = 0; k < legs.size(); ++k) {
-    result.fits.push_back(fit_leg(result.records, legs[k], preconsolidation_pa, leg_name(scene.path, k),
-                                  scene.path[k].direction));
-    preconsolidation_pa = std::max(preconsolidation_pa, result.records[legs[k].last].vertical_stress_pa);
+  const CompressionScene& scene_;
+  System<2>& system_;
+  CompressionResult& result_;
+  Recorder recorder_;
+  const CompressionProgress& progress_;
+  const MilestoneCallback& on_milestone_;
+  const CompressionControl& control_;
+  std::vector<PlannedStage> plan_;
+  double stage_from_pa_ = 0.0;
+};
+
+} // namespace
+
+CompressionResult run_compression(const CompressionScene& scene, const CompressionProgress& progress,
+                                  const MilestoneCallback& on_milestone, const CompressionControl& control) {
+  CompressionResult result;
+  System<2> system(dem::generate_gas(scene.parameters, scene.specimen), scene.system);
+  result.time_step_s = system.time_step_s();
+  Runner(scene, system, result, progress, on_milestone, control).run(0, nullptr);
+  return result;
+}
+
+CompressionResult resume_compression(const CompressionScene& scene, const CompressionCheckpoint& checkpoint,
+                                     const dem::Snapshot<2>& snapshot, const CompressionProgress& progress,
+                                     const MilestoneCallback& on_milestone, const CompressionControl& control) {
+  CompressionResult result = checkpoint.so_far;
+  result.interrupted = false;
+  result.fits.clear();
+  System<2> system(snapshot.state, snapshot.settings);
+  Runner runner(scene, system, result, progress, on_milestone, control);
+  const bool preparing = checkpoint.stage < 2;
+  if (checkpoint.stage >= runner.stages() || result.records.empty() ||
+      (!preparing && (result.milestones.empty() || result.milestones.front().kind != MilestoneKind::preparation))) {
+    throw std::invalid_argument("resume compression: the checkpoint (stage " + std::to_string(checkpoint.stage) +
+                                ", " + std::to_string(result.records.size()) + " records, " +
+                                std::to_string(result.milestones.size()) + " milestones) does not fit scene " +
+                                scene.file.string() + " (" + std::to_string(runner.stages()) + " stages)");
   }
+  runner.run(checkpoint.stage, &checkpoint.stage_from_pa);
   return result;
 }
 

@@ -38,7 +38,11 @@
 namespace benderlab::dem {
 
 // Called now and then with the part of the stage done, in [0, 1], never decreasing. The stop
-// criteria are not linear in time, so it is an estimate (see each stage).
+// criteria are not linear in time, so it is an estimate (see each stage). It is called between
+// two time steps after the stop criterion was found unmet, so a callback may throw to abandon the
+// stage (Ctrl-C): the system is then left as it was, walls still moving, and calling the same
+// stage again on it (or on a snapshot of it) goes on exactly as if it had not stopped (for the
+// isotropic compression with affine_velocity_given set).
 using StageProgress = std::function<void(double fraction_done)>;
 
 enum class StageStop { fluid_solid_transition, relaxed, target_stress_reached, step_cap };
@@ -72,6 +76,9 @@ struct IsotropicCompressionSettings {
   double interactions_per_rod = 3.0;         // transition: mean rods each rod interacts with
   std::uint64_t check_interval_steps = 200;
   std::uint64_t max_steps = 50'000'000;
+  // True when going on with a compression that was abandoned part-way: the rods carry the affine
+  // velocity already, and must not get it twice.
+  bool affine_velocity_given = false;
 };
 
 struct RelaxationSettings {

@@ -6,6 +6,7 @@
 // Stresses are wall forces per unit area of a slab one sphere diameter (2R, largest sphere) thick,
 // as dem/stages.hpp uses; sigma'z of the e-log sigma'z curve is the mean of the top and bottom
 // wall stresses (the load stages stop when both have passed the target).
+#include "benderlab/dem/snapshot.hpp"
 #include "benderlab/experiments/compression_scene.hpp"
 
 #include <cstddef>
@@ -63,9 +64,21 @@ struct LegFit {
 struct CompressionResult {
   std::vector<CompressionRecord> records; // in step order
   std::vector<Milestone> milestones;      // in step order
-  std::vector<LegFit> fits;               // one per leg of the path
-  double initial_void_ratio = 0.0;        // e0, at the end of preparation
+  std::vector<LegFit> fits;               // one per leg of the path; empty when interrupted
+  double initial_void_ratio = 0.0;        // e0, at the end of preparation (0 before)
   double time_step_s = 0.0;
+  bool interrupted = false;               // stopped on request (CompressionControl) before the end
+};
+
+// Where an interrupted run stood. With a snapshot of its system (CompressionControl::on_interrupt)
+// it is all resume_compression needs to go on exactly as the run would have gone on: the same
+// records, milestones and fits, bit for bit (same thread count).
+struct CompressionCheckpoint {
+  // The stage it was in, counting 0 isotropic compression, 1 relaxation, then one per stop of the
+  // oedometer path: the hold points below each leg's target, then the target, leg by leg.
+  std::size_t stage = 0;
+  double stage_from_pa = 0.0; // a 1-D stop's controlled stress where it started (for progress only)
+  CompressionResult so_far;   // records and milestones up to there
 };
 
 // Name of leg `index` of the path: "load_<n>_<target>kPa" or "unload_<n>_<target>kPa", n counting
@@ -77,11 +90,28 @@ using CompressionProgress = std::function<void(const std::string& stage, double 
 // Called at every milestone with the system there (to write a snapshot or a picture).
 using MilestoneCallback = std::function<void(const Milestone& milestone, const dem::System<2>& system)>;
 
+// Stopping a run part-way (Ctrl-C, a step budget). stop_requested is asked at every progress report
+// of a stage (every 200 steps in preparation, every scene.oedometer.progress_interval_steps, at most
+// record_every_steps, on the path); once it says yes, on_interrupt gets the checkpoint and the
+// system, between two time steps, and the run returns with `interrupted` set.
+struct CompressionControl {
+  std::function<bool(const dem::System<2>& system)> stop_requested;
+  std::function<void(const CompressionCheckpoint& checkpoint, const dem::System<2>& system)> on_interrupt;
+};
+
 // Records every scene.record_every_steps steps (in the preparation stages at the first stop check
 // at or after that step, every 200 steps) and at the end of every stage. Throws dem::StageError
 // when a stage reaches its step cap and std::invalid_argument for a specimen that cannot be made
 // (dem::generate_gas) or a target the path cannot reach from where it stands.
 CompressionResult run_compression(const CompressionScene& scene, const CompressionProgress& progress = {},
-                                  const MilestoneCallback& on_milestone = {});
+                                  const MilestoneCallback& on_milestone = {}, const CompressionControl& control = {});
+
+// Goes on with an interrupted run of the same scene from its checkpoint and the snapshot written
+// there; the result holds the records and milestones from the start. Throws std::invalid_argument
+// when the checkpoint's stage is not one of the scene's or its records do not fit it.
+CompressionResult resume_compression(const CompressionScene& scene, const CompressionCheckpoint& checkpoint,
+                                     const dem::Snapshot<2>& snapshot, const CompressionProgress& progress = {},
+                                     const MilestoneCallback& on_milestone = {},
+                                     const CompressionControl& control = {});
 
 } // namespace benderlab::experiments
