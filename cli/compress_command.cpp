@@ -156,6 +156,7 @@ json summary_json(const experiments::CompressionScene& scene, const experiments:
           {"interrupted", result.interrupted},
           {"initial_void_ratio", result.initial_void_ratio},
           {"fits", fits},
+          {"notes", result.notes},
           {"milestones", milestones},
           {"files", files}};
 }
@@ -168,6 +169,7 @@ std::string summary_text(const experiments::CompressionScene& scene, const exper
                        result.initial_void_ratio, result.records.back().step, result.time_step_s, run_time_s);
   }
   for (const auto& f : result.fits) text += fit_text(f);
+  for (const std::string& note : result.notes) text += "note: " + note + "\n";
   for (const json& f : summary["files"]) text += "wrote " + f.get<std::string>() + "\n";
   return text;
 }

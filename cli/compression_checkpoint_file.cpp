@@ -9,6 +9,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <utility>
+#include <vector>
 
 namespace benderlab::cli {
 namespace {
@@ -89,6 +90,7 @@ void write_checkpoint_file(const std::filesystem::path& file, const CompressionC
                {"time_step_s", c.so_far.time_step_s},
                {"records", records},
                {"milestones", milestones},
+               {"notes", c.so_far.notes},
                {"scene_text", content.scene_text}};
   write_file_atomically(file, j.dump(1) + "\n");
 }
@@ -115,6 +117,7 @@ CompressionCheckpointFile read_checkpoint_file(const std::filesystem::path& file
       visit_fields(r, [&](const char* name, auto& value) { record.at(name).get_to(value); });
       c.so_far.records.push_back(std::move(r));
     }
+    c.so_far.notes = j.at("notes").get<std::vector<std::string>>();
     for (const json& m : j.at("milestones")) {
       const std::size_t record = m.at("record").get<std::size_t>();
       if (record >= c.so_far.records.size()) {

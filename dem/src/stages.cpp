@@ -207,6 +207,7 @@ StageReport move_top_wall_to_stress(System<2>& system, const OneDimensionalSetti
   require_finite(settings.target_stress_pa, stage, "target stress", "Pa", false);
   require_positive_count(settings.max_steps, stage, "max steps");
   require_positive_count(settings.progress_interval_steps, stage, "progress interval");
+  require_positive_count(settings.free_wall_steps, stage, "free wall steps");
   const auto controlled = [&] {
     return controlled_stress_pa(vertical_stress_pa(system), bottom_stress_pa(system), loading);
   };
@@ -223,6 +224,7 @@ StageReport move_top_wall_to_stress(System<2>& system, const OneDimensionalSetti
   set_wall_speeds(system, direction * settings.wall_step_m / system.time_step_s(), 0.0);
 
   ProgressMeter meter(progress);
+  std::uint64_t free_steps = 0; // top wall touching nothing, in a row
   for (std::uint64_t steps = 1; steps <= settings.max_steps; ++steps) {
     system.step();
     const double stress = controlled();
@@ -231,6 +233,15 @@ StageReport move_top_wall_to_stress(System<2>& system, const OneDimensionalSetti
       return report_of(system, steps, StageStop::target_stress_reached,
                        std::string(which) + " of the top and bottom wall stresses, " + number_text(stress) +
                            " Pa, reached the target " + number_text(target) + " Pa");
+    }
+    free_steps = system.walls()[index_of(BoxWall::top)].force_n.isZero(0.0) ? free_steps + 1 : 0;
+    if (!loading && free_steps >= settings.free_wall_steps) {
+      set_wall_speeds(system, 0.0, 0.0);
+      return report_of(system, steps, StageStop::top_wall_free,
+                       "the top wall has touched nothing for " + std::to_string(free_steps) +
+                           " steps; the bottom wall still carries " + number_text(bottom_stress_pa(system)) +
+                           " Pa, above the target " + number_text(target) +
+                           " Pa (the specimen is held by the side walls)");
     }
     if (steps % settings.progress_interval_steps == 0) meter.report((stress - start) / (target - start));
   }

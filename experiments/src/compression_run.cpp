@@ -238,11 +238,9 @@ private:
         recorder_.when_due(system_, name);
         report(name, leg_fraction(fraction, from, planned.target_pa, leg_from, leg.target_stress_pa));
       };
-      if (direction == LegDirection::load) {
-        dem::load_to_stress(system_, stage, to_leg);
-      } else {
-        dem::unload_to_stress(system_, stage, to_leg);
-      }
+      const dem::StageReport done = direction == LegDirection::load ? dem::load_to_stress(system_, stage, to_leg)
+                                                                    : dem::unload_to_stress(system_, stage, to_leg);
+      if (done.stop == dem::StageStop::top_wall_free) result_.notes.push_back(name + ": " + done.why);
     }
     const std::size_t at = recorder_.take(system_, name);
     if (!planned.ends_leg) {

@@ -235,3 +235,48 @@ TEST_CASE("stages need the four walls of the specimen box", "[dem][stages]") {
   System<2> system(scene, {});
   CHECK_THROWS_WITH(relax(system, RelaxationSettings{}), Catch::Contains("four walls bottom, top, left, right"));
 }
+
+TEST_CASE("unloading stops when the top wall is free and the side walls hold the bottom load", "[dem][stages]") {
+  // One rod of 7 spheres across the box, its end spheres pressed 50 nm into the side walls and its
+  // spheres 2 nm into the bottom wall; the top wall touches nothing. The side walls' tangential
+  // springs hold the rod down (the push 7 kn 2 nm = 1.4e-5 N is below the friction limit
+  // 2 mu kn 50 nm = 3e-5 N), so it settles with the bottom wall loaded however far the top wall
+  // moves away.
+  const InteractionParameters material = thesis_table_3_1(0.0, 0.0);
+  const double radius = 0.5e-6;
+  SceneState<2> scene;
+  scene.parameters = material;
+  RodSpec<2> rod;
+  rod.sphere_count = 7;
+  rod.centre_m = Vec<2>(2.0e-6 - 0.05e-6, radius - 2e-9); // rod 8 R = 4 um long, ends 50 nm in the walls
+  add_rod(rod, scene.particles, scene.bonds);
+  const double side = 2.0 * rod.centre_m.x();
+  scene.walls = square_box_walls(side);
+  scene.box.upper_m = Vec<2>(side, side);
+  System<2> system(scene, {});
+  system.set_background_damping(3e-7); // settles on the springs within ~1000 steps
+  system.run(20'000);
+  const double bottom_before = wall_normal_stress(system, index_of(BoxWall::bottom), box_width_m(system), diameter_m);
+  REQUIRE(bottom_before > 1e3);
+  REQUIRE(top_stress(system) == 0.0);
+
+  OneDimensionalSettings unload;
+  unload.target_stress_pa = 0.1 * bottom_before;
+  unload.free_wall_steps = 2000;
+  unload.max_steps = 100'000;
+  const StageReport r = unload_to_stress(system, unload);
+  CHECK(r.stop == StageStop::top_wall_free);
+  CHECK(r.steps == unload.free_wall_steps); // free from the first step
+  CHECK(r.bottom_stress_pa > unload.target_stress_pa);
+  CHECK_THAT(r.why, Catch::Contains("top wall has touched nothing for 2000 steps") &&
+                        Catch::Contains("bottom wall still carries"));
+  CHECK(system.walls()[index_of(BoxWall::top)].motion.velocity_m_s == 0.0);
+
+  // Loading is not cut short by a free top wall: it moves down until the load arrives.
+  OneDimensionalSettings load;
+  load.target_stress_pa = 0.5 * bottom_before;
+  load.free_wall_steps = 2000;
+  load.wall_step_m = 1e-9;
+  load.max_steps = 100'000;
+  CHECK(load_to_stress(system, load).stop == StageStop::target_stress_reached);
+}

@@ -59,6 +59,7 @@ void require_same_result(const CompressionResult& a, const CompressionResult& b)
     CHECK(a.fits[k].points == b.fits[k].points);
   }
   CHECK(a.initial_void_ratio == b.initial_void_ratio);
+  CHECK(a.notes == b.notes);
 }
 
 // Stops at the first progress report at or after `step`, writing the system to `snapshot`.

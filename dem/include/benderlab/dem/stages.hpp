@@ -45,7 +45,7 @@ namespace benderlab::dem {
 // isotropic compression with affine_velocity_given set).
 using StageProgress = std::function<void(double fraction_done)>;
 
-enum class StageStop { fluid_solid_transition, relaxed, target_stress_reached, step_cap };
+enum class StageStop { fluid_solid_transition, relaxed, target_stress_reached, top_wall_free, step_cap };
 
 struct StageReport {
   std::uint64_t steps = 0;          // time steps this stage ran
@@ -94,6 +94,11 @@ struct OneDimensionalSettings {
   double background_damping_kg_s = 3.16e-10;  // Table 3.1
   std::uint64_t progress_interval_steps = 1000;
   std::uint64_t max_steps = 500'000'000;
+  // Unloading also stops once the top wall has touched nothing for this many steps in a row: a
+  // cohesive specimen wedged between the side walls can keep the bottom wall loaded above the
+  // target for ever, and moving the top wall further away unloads nothing. The default, 2.6 us,
+  // is several shear-wave transits of a 300-rod specimen (about 115 um at >= 100 m/s).
+  std::uint64_t free_wall_steps = 50'000;
 };
 
 // Progress estimate: the interactions per rod over the transition value.
@@ -114,7 +119,9 @@ StageReport relax(System<2>& system, const RelaxationSettings& settings, const S
 // reaches a target within a few steps, on its own contacts, long before the load has crossed the
 // specimen. Throws std::invalid_argument when the target is not above the lower (load) / below
 // the higher (unload) of the two current stresses, is negative or not finite, or the wall step
-// is not positive. Progress estimate: the stress change done so far.
+// is not positive. Unloading also stops (StageStop::top_wall_free) when the top wall has touched
+// nothing for settings.free_wall_steps steps, the bottom wall still above the target; `why` says
+// what the bottom wall carries. Progress estimate: the stress change done so far.
 StageReport load_to_stress(System<2>& system, const OneDimensionalSettings& settings,
                            const StageProgress& progress = {});
 StageReport unload_to_stress(System<2>& system, const OneDimensionalSettings& settings,

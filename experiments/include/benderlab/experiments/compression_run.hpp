@@ -68,6 +68,9 @@ struct CompressionResult {
   double initial_void_ratio = 0.0;        // e0, at the end of preparation (0 before)
   double time_step_s = 0.0;
   bool interrupted = false;               // stopped on request (CompressionControl) before the end
+  // What a reader of the curve must know, one line each: an unloading that stopped short of its
+  // target because the top wall lost contact (dem::StageStop::top_wall_free), with the numbers.
+  std::vector<std::string> notes;
 };
 
 // Where an interrupted run stood. With a snapshot of its system (CompressionControl::on_interrupt)
