@@ -68,10 +68,12 @@ def number(x, digits=4):
 
 
 def ordered(values, descending):
-    pairs = [v for v in values if v[1] is not None]
-    ok = all((a[1] > b[1]) if descending else (a[1] < b[1]) for a, b in zip(pairs, pairs[1:]))
-    text = (" > " if descending else " < ").join(f"{n} {number(v)}" for n, v in pairs)
-    return ("yes" if ok and len(pairs) == len(values) else "NO"), text
+    """'yes' / 'NO' for a strict order of (name, value) pairs; '-' when a value is missing."""
+    text = (" > " if descending else " < ").join(f"{n} {number(v)}" for n, v in values)
+    if any(v is None for _, v in values):
+        return "-", text
+    ok = all((a[1] > b[1]) if descending else (a[1] < b[1]) for a, b in zip(values, values[1:]))
+    return ("yes" if ok else "NO"), text
 
 
 def main():
@@ -123,15 +125,19 @@ def main():
     verdict, text = ordered([(label, runs[name]["initial_void_ratio"] if runs[name] else None) for name, label in FLUIDS], True)
     checks.append(("initial void ratio air > acetone > water pH 4 > alkaline", verdict, text))
     three = FLUIDS[:3]
-    verdict, text = ordered([(label, index(name, first_load)) for name, label in three], True)
-    checks.append((f"virgin compression ({first_load}) Cc air > acetone > water pH 4", verdict, text))
-    if first_unload:
-        verdict, text = ordered([(label, index(name, first_unload)) for name, label in three], False)
-        checks.append((f"unloading ({first_unload}) Cs air < acetone < water pH 4", verdict, text))
-        a, w = index(FLUIDS[3][0], first_load), index(FLUIDS[2][0], first_load)
-        checks.append((f"alkaline less compressible than water pH 4 ({first_load} Cc)",
-                       "-" if a is None or w is None else ("yes" if a < w else "NO"),
-                       f"alkaline {number(a)}, water {number(w)}"))
+    for leg in legs:  # every leg: its fit covers the virgin part of a load (above the earlier peaks)
+        if leg.startswith("load"):
+            verdict, text = ordered([(label, index(name, leg)) for name, label in three], True)
+            checks.append((f"virgin compression Cc air > acetone > water pH 4 ({leg})", verdict, text))
+        else:
+            verdict, text = ordered([(label, index(name, leg)) for name, label in three], False)
+            checks.append((f"unloading Cs air < acetone < water pH 4 ({leg})", verdict, text))
+    for leg in legs:
+        if leg.startswith("load"):
+            a, w = index(FLUIDS[3][0], leg), index(FLUIDS[2][0], leg)
+            checks.append((f"alkaline less compressible than water pH 4 ({leg} Cc)",
+                           "-" if a is None or w is None else ("yes" if a < w else "NO"),
+                           f"alkaline {number(a)}, water {number(w)}"))
     unloads = [l for l in legs if l.startswith("unload")]
     for name, label in done:
         cs = [index(name, l) for l in unloads]
