@@ -2,6 +2,7 @@
 
 #include "benderlab/dem/run_errors.hpp"
 #include "force_kernels.hpp"
+#include "verlet_passes.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -48,6 +49,11 @@ int this_thread() {
 #else
   return 0;
 #endif
+}
+
+template <int D> VerletArrays<D> verlet_arrays(Particles<D>& p, const std::vector<Vec<D>>& reference_position) {
+  return {p.velocity.data(), p.position.data(),     p.angular_velocity.data(), p.force.data(),
+          p.torque.data(),   p.inverse_mass.data(), p.inverse_inertia.data(),  reference_position.data()};
 }
 
 } // namespace
@@ -264,34 +270,30 @@ template <int D> void System<D>::compute_forces() {
 // The first half kick and the drift in one pass over the spheres. A sphere that moves too far or
 // becomes non-finite is reported after the loop (the lowest such index, whatever the threads).
 template <int D> void System<D>::kick_and_drift() {
-  Particles<D>& p = state_.particles;
+  const Particles<D>& p = state_.particles;
   const double dt = time_step_.time_step_s;
-  const double half = 0.5 * dt;
   const double step_limit_sq = 0.25 * search_.skin_m * search_.skin_m;
-  const MinimumImage<D> image(state_.box);
+  const VerletArrays<D> arrays = verlet_arrays(state_.particles, reference_position_);
   const auto n = static_cast<std::int64_t>(p.size());
-  double largest = largest_drift_sq_;
-  std::int64_t first_bad = n;
-  // One sphere's kick and drift; returns its squared drift since the last rebuild. `bad` is passed
-  // in, not captured, so that inside the parallel loop it is the thread's reduction copy.
-  const auto advance = [&](std::int64_t k, std::int64_t& bad) {
-    const auto i = static_cast<std::size_t>(k);
-    p.velocity[i] += half * p.inverse_mass[i] * p.force[i];
-    p.angular_velocity[i] += half * p.inverse_inertia[i] * p.torque[i];
-    const Vec<D> move = dt * p.velocity[i];
-    if (!(move.squaredNorm() <= step_limit_sq)) bad = std::min(bad, k);
-    p.position[i] += move;
-    wrap_into_box(state_.box, p.position[i]);
-    return image(Vec<D>(p.position[i] - reference_position_[i])).squaredNorm();
-  };
+  DriftOutcome outcome{largest_drift_sq_, n};
   // Small scenes step in well under a microsecond: one thread skips OpenMP altogether.
   const int threads = settings_.threads;
   if (threads == 1) {
-    for (std::int64_t k = 0; k < n; ++k) largest = std::max(largest, advance(k, first_bad));
+    outcome = kick_and_drift_range(arrays, 0, n, dt, step_limit_sq, state_.box, outcome);
   } else {
-#pragma omp parallel for num_threads(threads) schedule(static) reduction(max : largest) reduction(min : first_bad)
-    for (std::int64_t k = 0; k < n; ++k) largest = std::max(largest, advance(k, first_bad));
+    double largest = outcome.largest_drift_sq_m2;
+    std::int64_t first_bad = n;
+#pragma omp parallel num_threads(threads) reduction(max : largest) reduction(min : first_bad)
+    {
+      const std::int64_t t = omp_get_thread_num(), count = omp_get_num_threads();
+      const DriftOutcome part = kick_and_drift_range(arrays, n * t / count, n * (t + 1) / count, dt, step_limit_sq,
+                                                     state_.box, {largest, n});
+      largest = std::max(largest, part.largest_drift_sq_m2);
+      first_bad = std::min(first_bad, part.first_bad);
+    }
+    outcome = {largest, first_bad};
   }
+  const std::int64_t first_bad = outcome.first_bad;
   if (first_bad < n) {
     const auto i = static_cast<std::uint32_t>(first_bad);
     const double move = dt * p.velocity[i].norm();
@@ -303,25 +305,23 @@ template <int D> void System<D>::kick_and_drift() {
     }
     report_instability(i, msg.str());
   }
-  largest_drift_sq_ = largest;
+  largest_drift_sq_ = outcome.largest_drift_sq_m2;
 }
 
 // The second half kick, once the new forces are known.
 template <int D> void System<D>::kick() {
-  Particles<D>& p = state_.particles;
-  const double half = 0.5 * time_step_.time_step_s;
-  const auto n = static_cast<std::int64_t>(p.size());
-  const auto kick_one = [&](std::int64_t k) {
-    const auto i = static_cast<std::size_t>(k);
-    p.velocity[i] += half * p.inverse_mass[i] * p.force[i];
-    p.angular_velocity[i] += half * p.inverse_inertia[i] * p.torque[i];
-  };
+  const VerletArrays<D> arrays = verlet_arrays(state_.particles, reference_position_);
+  const auto n = static_cast<std::int64_t>(state_.particles.size());
+  const double dt = time_step_.time_step_s;
   const int threads = settings_.threads;
   if (threads == 1) {
-    for (std::int64_t k = 0; k < n; ++k) kick_one(k);
+    half_kick_range(arrays, 0, n, dt);
   } else {
-#pragma omp parallel for num_threads(threads) schedule(static)
-    for (std::int64_t k = 0; k < n; ++k) kick_one(k);
+#pragma omp parallel num_threads(threads)
+    {
+      const std::int64_t t = omp_get_thread_num(), count = omp_get_num_threads();
+      half_kick_range(arrays, n * t / count, n * (t + 1) / count, dt);
+    }
   }
 }
 
