@@ -18,17 +18,24 @@ void pair_kernel(const PairLoop<D>& loop, ForceSink<D> sink) {
   const double range = Charges ? loop.parameters->coulomb.range_m : 0.0;
   Vec<D>* tangential = Tangential ? list.tangential_spring_m.data() : nullptr;
   Vec<D>* rolling = Rolling ? list.rolling_spring_m.data() : nullptr;
+  // Array pointers as locals, so that the force stores cannot make them reloads.
+  const Vec<D>* const position = p.position.data();
+  const Vec<D>* const velocity = p.velocity.data();
+  const Spin<D>* const spin = p.angular_velocity.data();
+  const double* const radius = p.radius.data();
+  const std::uint32_t* const first = list.first.data();
+  const std::uint32_t* const partner = list.partner.data();
 
   for (std::uint32_t i = loop.first_sphere; i < loop.end_sphere; ++i) {
-    const Vec<D> xi = p.position[i];
-    const double ri = p.radius[i];
+    const Vec<D> xi = position[i];
+    const double ri = radius[i];
     Vec<D> force_i = Vec<D>::Zero();
     Spin<D> torque_i = zero_spin<D>();
-    for (std::uint32_t k = list.first[i]; k < list.first[i + 1]; ++k) {
-      const std::uint32_t j = list.partner[k];
-      Vec<D> d = xi - p.position[j];
+    for (std::uint32_t k = first[i]; k < first[i + 1]; ++k) {
+      const std::uint32_t j = partner[k];
+      Vec<D> d = xi - position[j];
       if constexpr (Periodic) d = image(d);
-      const double touch = ri + p.radius[j];
+      const double touch = ri + radius[j];
       const double reach = touch + range;
       const double distance_sq = d.squaredNorm();
       if (distance_sq >= reach * reach) {
@@ -50,9 +57,8 @@ void pair_kernel(const PairLoop<D>& loop, ForceSink<D> sink) {
         sink.force[j] -= f;
         continue;
       }
-      const ContactPoint<D> c = sphere_contact_point<D>(d, distance, ri, p.radius[j], p.velocity[i],
-                                                        p.velocity[j], p.angular_velocity[i],
-                                                        p.angular_velocity[j]);
+      const ContactPoint<D> c = sphere_contact_point<D>(d, distance, ri, radius[j], velocity[i], velocity[j],
+                                                        spin[i], spin[j]);
       const ContactResponse<D> r = contact_response<D, Tangential, Rolling>(
           c, contact, extra, loop.dt_s, Tangential ? &tangential[k] : nullptr,
           Rolling ? &rolling[k] : nullptr);
