@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <limits>
 
 namespace benderlab::dem {
 
@@ -43,13 +44,15 @@ template <int D>
 DriftOutcome kick_and_drift_range(VerletArrays<D> s, std::int64_t first, std::int64_t end, double dt,
                                   double step_limit_sq, Box<D> box, DriftOutcome outcome) {
   const double half = 0.5 * dt;
-  bool periodic[D];
-  double lower[D], upper[D], length[D];
+  // Fixed axes get infinite bounds, so every axis runs the same comparisons (as MinimumImage).
+  constexpr double infinity = std::numeric_limits<double>::infinity();
+  double lower[D], upper[D], length[D], half_length[D];
   for (int a = 0; a < D; ++a) {
-    periodic[a] = box.periodic[static_cast<std::size_t>(a)];
-    lower[a] = box.lower_m[a];
-    upper[a] = box.upper_m[a];
-    length[a] = upper[a] - lower[a];
+    const bool periodic = box.periodic[static_cast<std::size_t>(a)];
+    length[a] = box.upper_m[a] - box.lower_m[a];
+    lower[a] = periodic ? box.lower_m[a] : -infinity;
+    upper[a] = periodic ? box.upper_m[a] : infinity;
+    half_length[a] = periodic ? 0.5 * length[a] : infinity;
   }
   for (std::int64_t k = first; k < end; ++k) {
     const auto i = static_cast<std::size_t>(k);
@@ -61,23 +64,18 @@ DriftOutcome kick_and_drift_range(VerletArrays<D> s, std::int64_t first, std::in
       const double move = dt * v;
       move_sq += move * move;
       double x = s.position[i][a] + move;
-      double d = 0.0;
-      if (periodic[a]) { // as wrap_into_box and MinimumImage
-        if (x >= upper[a]) {
-          x -= length[a];
-        } else if (x < lower[a]) {
-          x += length[a];
-        }
-        d = x - s.reference_position[i][a];
-        if (d > 0.5 * length[a]) {
-          d -= length[a];
-        } else if (d < -0.5 * length[a]) {
-          d += length[a];
-        }
-      } else {
-        d = x - s.reference_position[i][a];
+      if (x >= upper[a]) { // as wrap_into_box
+        x -= length[a];
+      } else if (x < lower[a]) {
+        x += length[a];
       }
       s.position[i][a] = x;
+      double d = x - s.reference_position[i][a];
+      if (d > half_length[a]) { // as MinimumImage
+        d -= length[a];
+      } else if (d < -half_length[a]) {
+        d += length[a];
+      }
       drift_sq += d * d;
     }
     half_kick_spin<D>(s.spin[i], half * s.inverse_inertia[i], s.torque[i]);

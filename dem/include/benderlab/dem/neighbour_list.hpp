@@ -7,6 +7,7 @@
 #include "benderlab/dem/particles.hpp"
 
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 namespace benderlab::dem {
@@ -44,16 +45,22 @@ brute_force_pairs(const Box<D>& box, const Particles<D>& particles, double inter
 
 // Separation x_i - x_j under the minimum-image convention on periodic axes, for spheres inside the
 // box (|separation| < L): one comparison per axis. Built once per loop, so that the box lengths
-// sit in registers instead of being reloaded after every force store.
+// sit in registers instead of being reloaded after every force store. A fixed axis gets an
+// infinite half length, so every axis runs the same two comparisons and no flag is tested (the
+// image was 15 % of the pair kernel's instructions with the flag and 0.5 L per pair).
 template <int D> class MinimumImage {
 public:
-  explicit MinimumImage(const Box<D>& box) : periodic_(box.periodic), length_(box.length_m()) {}
+  explicit MinimumImage(const Box<D>& box) {
+    for (int a = 0; a < D; ++a) {
+      length_[a] = box.upper_m[a] - box.lower_m[a];
+      half_[a] = box.periodic[static_cast<std::size_t>(a)] ? 0.5 * length_[a] : std::numeric_limits<double>::infinity();
+    }
+  }
   Vec<D> operator()(Vec<D> separation) const {
     for (int a = 0; a < D; ++a) {
-      if (!periodic_[static_cast<std::size_t>(a)]) continue;
-      if (separation[a] > 0.5 * length_[a]) {
+      if (separation[a] > half_[a]) {
         separation[a] -= length_[a];
-      } else if (separation[a] < -0.5 * length_[a]) {
+      } else if (separation[a] < -half_[a]) {
         separation[a] += length_[a];
       }
     }
@@ -61,8 +68,8 @@ public:
   }
 
 private:
-  std::array<bool, D> periodic_;
   Vec<D> length_;
+  Vec<D> half_;
 };
 
 template <int D> inline Vec<D> minimum_image(const Box<D>& box, const Vec<D>& separation) {
