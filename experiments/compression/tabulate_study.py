@@ -34,6 +34,16 @@ def load(out, name):
     return doc
 
 
+def last_record(out, name):
+    """The last row of an unfinished run's curve.csv (written when it was interrupted), or None."""
+    curve = out / name / "curve.csv"
+    if not curve.exists():
+        return None
+    with curve.open() as f:
+        rows = list(csv.DictReader(f))
+    return rows[-1] if rows else None
+
+
 def fits_by_leg(doc):
     return {f["leg"]: f for f in doc["fits"]}
 
@@ -70,10 +80,11 @@ def number(x, digits=4):
 def ordered(values, descending):
     """'yes' / 'NO' for a strict order of (name, value) pairs; '-' when a value is missing."""
     text = (" > " if descending else " < ").join(f"{n} {number(v)}" for n, v in values)
-    if any(v is None for _, v in values):
-        return "-", text
-    ok = all((a[1] > b[1]) if descending else (a[1] < b[1]) for a, b in zip(values, values[1:]))
-    return ("yes" if ok else "NO"), text
+    known = [v for _, v in values if v is not None]
+    ok = all((a > b) if descending else (a < b) for a, b in zip(known, known[1:]))
+    if not ok:
+        return "NO", text
+    return ("yes" if len(known) == len(values) else "-"), text
 
 
 def main():
@@ -81,9 +92,17 @@ def main():
     runs = {name: load(out, name) for name, _ in FLUIDS + [(HALF_RATE, "")]}
     done = [(name, label) for name, label in FLUIDS if runs[name]]
     lines = [f"# Simulations 1-4 on reduced specimens ({out})", ""]
-    missing = [label for name, label in FLUIDS if not runs[name]]
-    if missing:
-        lines += [f"Not finished (see the logs): {', '.join(missing)}.", ""]
+    for name, label in FLUIDS:
+        if runs[name]:
+            continue
+        last = last_record(out, name)
+        lines.append(f"Not finished: {label} (see {name}.log)" + (
+            f"; last record: stage {last['stage']}, step {last['step']}, e = {float(last['void_ratio']):.4f}, "
+            f"{float(last['mechanical_contacts_per_rod']):.2f} mechanical contacts and "
+            f"{float(last['long_range_interactions_per_rod']):.2f} long-range interactions per rod, kinetic "
+            f"{float(last['kinetic_j']):.3g} J, elastic (springs, bonds, Coulombian) {float(last['elastic_j']):.3g} J."
+            if last else "."))
+    lines.append("")
     if not done:
         (out / "study.md").write_text("\n".join(lines) + "\n")
         return
@@ -151,6 +170,9 @@ def main():
             ok = loaded is not None and unloaded is not None and loaded < prep and unloaded < prep
             checks.append((f"{label}: edge-to-face contacts lost on loading, not recovered on unloading",
                            "yes" if ok else "NO", f"{prep} -> {loaded} -> {unloaded}"))
+    notes = [f"- {label}: {note}" for name, label in done for note in runs[name].get("notes", [])]
+    if notes:
+        lines += ["", "Notes of the runs:", ""] + notes
     lines += ["", "| thesis trend | holds here | numbers |", "|---|---|---|"]
     lines += [f"| {c} | {v} | {t} |" for c, v, t in checks]
 
