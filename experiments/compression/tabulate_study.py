@@ -187,7 +187,12 @@ def main():
             diff = number(e2 - e1, 3) if e1 is not None and e2 is not None else "-"
             lines.append(f"| {s / 1e3:g} | {number(e1)} ({n1}) | {number(e2)} ({n2}) | {diff} |")
         lines += ["", f"e0: {water['initial_void_ratio']:.4f} and {half['initial_void_ratio']:.4f} "
-                  "(the same preparation: only the 1-D wall step differs)."]
+                  "(the same preparation: only the 1-D wall step differs). Cc / Cs per leg at the two rates:", "",
+                  "| leg | 1.6e-11 m/step | 0.8e-11 m/step | difference |", "|---|---|---|---|"]
+        for leg in legs:
+            a, b = index("simulation_3_water_ph4", leg), index(HALF_RATE, leg)
+            diff = number(b - a, 3) if a is not None and b is not None else "-"
+            lines.append(f"| {leg} | {number(a)} | {number(b)} | {diff} |")
     (out / "study.md").write_text("\n".join(lines) + "\n")
     print("\n".join(lines))
 
