@@ -70,11 +70,12 @@ OedometerLeg read_leg(StrictTable& t, const std::vector<OedometerLeg>& before) {
 }
 
 void read_oedometer(StrictTable& t, CompressionScene& scene) {
-  t.take_only({"wall_step_m", "background_damping_kg_s", "max_steps", "path", "hold_points_pa"});
+  t.take_only({"wall_step_m", "background_damping_kg_s", "max_steps", "free_wall_steps", "path", "hold_points_pa"});
   dem::OneDimensionalSettings& s = scene.oedometer;
   s.wall_step_m = positive_or(t, "wall_step_m", s.wall_step_m);
   s.background_damping_kg_s = non_negative_or(t, "background_damping_kg_s", s.background_damping_kg_s);
   s.max_steps = optional_count(t, "max_steps", s.max_steps);
+  s.free_wall_steps = optional_count(t, "free_wall_steps", s.free_wall_steps);
   if (!t.has("path")) t.fail_here("path missing (required): [{ load_to_pa = ... }, { unload_to_pa = ... }, ...]");
   for (StrictTable& leg : t.table_array("path")) scene.path.push_back(read_leg(leg, scene.path));
   if (scene.path.empty()) t.fail("path", "needs at least one leg");

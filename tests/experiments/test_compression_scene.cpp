@@ -55,6 +55,7 @@ max_steps = 2000000
 wall_step_m = 3.0e-11
 background_damping_kg_s = 4.0e-10
 max_steps = 3000000
+free_wall_steps = 7000
 path = [{ load_to_pa = 100e3 }, { unload_to_pa = 10e3 }, { load_to_pa = 300e3 }]
 hold_points_pa = [50e3, 100e3, 200e3]
 
@@ -118,6 +119,7 @@ TEST_CASE("a compression scene file gives the settings it names", "[experiments]
   CHECK(s.oedometer.wall_step_m == 3.0e-11);
   CHECK(s.oedometer.background_damping_kg_s == 4.0e-10);
   CHECK(s.oedometer.max_steps == 3'000'000);
+  CHECK(s.oedometer.free_wall_steps == 7000);
 
   REQUIRE(s.path.size() == 3);
   CHECK(s.path[0].direction == LegDirection::load);
@@ -152,6 +154,7 @@ TEST_CASE("a compression scene leaves what it does not name at the stage default
   CHECK(s.relaxation.kinetic_to_elastic == 1e-5);
   CHECK(s.oedometer.wall_step_m == 1.6e-11);
   CHECK(s.oedometer.background_damping_kg_s == 3.16e-10);
+  CHECK(s.oedometer.free_wall_steps == 50'000);
   CHECK(s.parameters.coulomb.stiffness_n_m == 0.0);
   CHECK(s.hold_points_pa.empty());
   CHECK(s.system.threads == 1);
