@@ -55,7 +55,6 @@ max_steps = 2000000
 wall_step_m = 3.0e-11
 background_damping_kg_s = 4.0e-10
 max_steps = 3000000
-free_wall_steps = 7000
 path = [{ load_to_pa = 100e3 }, { unload_to_pa = 10e3 }, { load_to_pa = 300e3 }]
 hold_points_pa = [50e3, 100e3, 200e3]
 
@@ -119,7 +118,8 @@ TEST_CASE("a compression scene file gives the settings it names", "[experiments]
   CHECK(s.oedometer.wall_step_m == 3.0e-11);
   CHECK(s.oedometer.background_damping_kg_s == 4.0e-10);
   CHECK(s.oedometer.max_steps == 3'000'000);
-  CHECK(s.oedometer.free_wall_steps == 7000);
+  // A key added after the fixture's line numbers were fixed, so set by an edit.
+  CHECK(parse(edited("max_steps = 3000000", "max_steps = 3000000\nfree_wall_steps = 7000")).oedometer.free_wall_steps == 7000);
 
   REQUIRE(s.path.size() == 3);
   CHECK(s.path[0].direction == LegDirection::load);
