@@ -6,6 +6,7 @@
 # leg ends, and e at common stresses for the two rates. A fluid whose run fails (a stage at its
 # step cap) is reported and left out.
 #   experiments/compression/run_reduced_study.sh OUT [path/to/benderlab]     (RODS=40 JOBS=2)
+# SIMULATIONS="simulation_1_air simulation_3_water_ph4" runs only those (default: all four).
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 out=${1:?usage: run_reduced_study.sh OUT [benderlab]}
@@ -34,6 +35,7 @@ run_one() {
 names=()
 for source in experiments/compression/simulation_*.toml; do
   name=$(basename "$source" .toml)
+  if [ -n "${SIMULATIONS:-}" ] && [[ " $SIMULATIONS " != *" $name "* ]]; then continue; fi
   reduced_scene "$source" > "$out/$name.toml"
   names+=("$name")
 done

@@ -75,7 +75,9 @@ struct CompressionResult {
 
 // Where an interrupted run stood. With a snapshot of its system (CompressionControl::on_interrupt)
 // it is all resume_compression needs to go on exactly as the run would have gone on: the same
-// records, milestones and fits, bit for bit (same thread count).
+// records, milestones and fits, bit for bit (same thread count). One exception: an unloading
+// interrupted while its top wall was already free counts its free steps again from the restart
+// (dem::OneDimensionalSettings::free_wall_steps), so it runs up to that many steps longer.
 struct CompressionCheckpoint {
   // The stage it was in, counting 0 isotropic compression, 1 relaxation, then one per stop of the
   // oedometer path: the hold points below each leg's target, then the target, leg by leg.
