@@ -95,6 +95,9 @@ def main():
     for name, label in FLUIDS:
         if runs[name]:
             continue
+        if not (out / f"{name}.log").exists():
+            lines.append(f"Not run in this study: {label}.")
+            continue
         last = last_record(out, name)
         lines.append(f"Not finished: {label} (see {name}.log)" + (
             f"; last record: stage {last['stage']}, step {last['step']}, e = {float(last['void_ratio']):.4f}, "
