@@ -103,6 +103,7 @@ std::string fit_text(const experiments::LegFit& f) {
 
 std::string file_text(const fs::path& file) {
   std::ifstream in(file, std::ios::binary);
+  if (!in) throw std::runtime_error(file.string() + ": cannot open the scene file");
   std::ostringstream text;
   text << in.rdbuf();
   return text.str();
@@ -175,8 +176,9 @@ std::string summary_text(const experiments::CompressionScene& scene, const exper
 }
 
 int run_compress(const CompressArgs& a) {
-  const experiments::CompressionScene scene = experiments::load_compression_scene(a.scene);
+  // Read once: the text a checkpoint keeps (to refuse a changed scene on --resume) is the one run.
   const std::string scene_text = file_text(a.scene);
+  const experiments::CompressionScene scene = experiments::parse_compression_scene(scene_text, a.scene);
   const fs::path dir(a.output);
   std::optional<CompressionCheckpointFile> resumed;
   std::optional<dem::Snapshot<2>> resumed_state;

@@ -7,10 +7,10 @@
 // so the results are unchanged.
 #include "benderlab/dem/box.hpp"
 #include "benderlab/dem/geometry.hpp"
+#include "benderlab/dem/neighbour_list.hpp"
 
 #include <algorithm>
 #include <cstdint>
-#include <limits>
 
 namespace benderlab::dem {
 
@@ -44,16 +44,8 @@ template <int D>
 DriftOutcome kick_and_drift_range(VerletArrays<D> s, std::int64_t first, std::int64_t end, double dt,
                                   double step_limit_sq, Box<D> box, DriftOutcome outcome) {
   const double half = 0.5 * dt;
-  // Fixed axes get infinite bounds, so every axis runs the same comparisons (as MinimumImage).
-  constexpr double infinity = std::numeric_limits<double>::infinity();
-  double lower[D], upper[D], length[D], half_length[D];
-  for (int a = 0; a < D; ++a) {
-    const bool periodic = box.periodic[static_cast<std::size_t>(a)];
-    length[a] = box.upper_m[a] - box.lower_m[a];
-    lower[a] = periodic ? box.lower_m[a] : -infinity;
-    upper[a] = periodic ? box.upper_m[a] : infinity;
-    half_length[a] = periodic ? 0.5 * length[a] : infinity;
-  }
+  const BoxWrap<D> wrap(box);
+  const MinimumImage<D> image(box);
   for (std::int64_t k = first; k < end; ++k) {
     const auto i = static_cast<std::size_t>(k);
     const double kick = half * s.inverse_mass[i];
@@ -63,19 +55,9 @@ DriftOutcome kick_and_drift_range(VerletArrays<D> s, std::int64_t first, std::in
       s.velocity[i][a] = v;
       const double move = dt * v;
       move_sq += move * move;
-      double x = s.position[i][a] + move;
-      if (x >= upper[a]) { // as wrap_into_box
-        x -= length[a];
-      } else if (x < lower[a]) {
-        x += length[a];
-      }
+      const double x = wrap.along(a, s.position[i][a] + move);
       s.position[i][a] = x;
-      double d = x - s.reference_position[i][a];
-      if (d > half_length[a]) { // as MinimumImage
-        d -= length[a];
-      } else if (d < -half_length[a]) {
-        d += length[a];
-      }
+      const double d = image.along(a, x - s.reference_position[i][a]);
       drift_sq += d * d;
     }
     half_kick_spin<D>(s.spin[i], half * s.inverse_inertia[i], s.torque[i]);

@@ -56,14 +56,14 @@ public:
       half_[a] = box.periodic[static_cast<std::size_t>(a)] ? 0.5 * length_[a] : std::numeric_limits<double>::infinity();
     }
   }
+  // One axis of it, for loops that work axis by axis.
+  double along(int a, double separation) const {
+    if (separation > half_[a]) return separation - length_[a];
+    if (separation < -half_[a]) return separation + length_[a];
+    return separation;
+  }
   Vec<D> operator()(Vec<D> separation) const {
-    for (int a = 0; a < D; ++a) {
-      if (separation[a] > half_[a]) {
-        separation[a] -= length_[a];
-      } else if (separation[a] < -half_[a]) {
-        separation[a] += length_[a];
-      }
-    }
+    for (int a = 0; a < D; ++a) separation[a] = along(a, separation[a]);
     return separation;
   }
 
@@ -76,17 +76,33 @@ template <int D> inline Vec<D> minimum_image(const Box<D>& box, const Vec<D>& se
   return MinimumImage<D>(box)(separation);
 }
 
-// Moves a position into the box on periodic axes.
-template <int D> inline void wrap_into_box(const Box<D>& box, Vec<D>& x) {
-  for (int a = 0; a < D; ++a) {
-    if (!box.periodic[static_cast<std::size_t>(a)]) continue;
-    const double length = box.upper_m[a] - box.lower_m[a];
-    if (x[a] >= box.upper_m[a]) {
-      x[a] -= length;
-    } else if (x[a] < box.lower_m[a]) {
-      x[a] += length;
+// Moves a position into the box on periodic axes, built once per loop as MinimumImage is; a fixed
+// axis gets infinite bounds, so it never moves and no flag is tested.
+template <int D> class BoxWrap {
+public:
+  explicit BoxWrap(const Box<D>& box) {
+    for (int a = 0; a < D; ++a) {
+      const bool periodic = box.periodic[static_cast<std::size_t>(a)];
+      length_[a] = box.upper_m[a] - box.lower_m[a];
+      lower_[a] = periodic ? box.lower_m[a] : -std::numeric_limits<double>::infinity();
+      upper_[a] = periodic ? box.upper_m[a] : std::numeric_limits<double>::infinity();
     }
   }
+  double along(int a, double x) const {
+    if (x >= upper_[a]) return x - length_[a];
+    if (x < lower_[a]) return x + length_[a];
+    return x;
+  }
+
+private:
+  Vec<D> length_;
+  Vec<D> lower_;
+  Vec<D> upper_;
+};
+
+template <int D> inline void wrap_into_box(const Box<D>& box, Vec<D>& x) {
+  const BoxWrap<D> wrap(box);
+  for (int a = 0; a < D; ++a) x[a] = wrap.along(a, x[a]);
 }
 
 } // namespace benderlab::dem
