@@ -12,8 +12,8 @@
 #
 # Environment (all optional):
 #   CASES="5700:14000 57000:1200"  N:steps pairs (>= 5 s of LAMMPS loop time each here)
-#   REPEATS=3      runs of each program per case; the best (fastest) run counts: the machine is
-#                  shared, and the spread is printed
+#   REPEATS=3      runs of each program per case, taking turns; the best (fastest) run counts: the
+#                  machine is shared, and the spread is printed
 #   WORK_DIR=DIR   keep packings and logs in DIR instead of a temporary folder, and reuse the
 #                  packings found there (made by the same make_packing.py, same N and seed)
 #   LMP=lmp        the LAMMPS executable
@@ -91,10 +91,14 @@ for case in $cases; do
   mass_total=$(sed -n 's/.*total_mass_kg=\([^ ]*\).*/\1/p' "$info")
   echo "  packing: $(sed -e 's/^packing //' "$info")"
 
-  # ---- LAMMPS ----
+  # The two programs take turns (LAMMPS, benderlab, LAMMPS, ...), so that both meet the same
+  # spells of a busy host; the best run of each counts.
   best_time=
   times=()
+  best_rate=
+  rates=()
   for ((r = 1; r <= repeats; r++)); do
+    # ---- LAMMPS ----
     log="$work/lammps_N${n}_run${r}.log"
     if ! "$lmp" -nocite -screen none -log "$log" -in "$here/lammps_granular.in" \
         -var data "$data" -var steps "$steps" -var mass_total "$mass_total" \
@@ -110,41 +114,40 @@ for case in $cases; do
       best_time=$t
       best_log=$log
     fi
+    dt=$(sed -n 's/^PARAMETERS .*dt_s=\([^ ]*\).*/\1/p' "$log")
+
+    # ---- benderlab ----
+    [[ $have_bender == 1 ]] || continue
+    out="$work/benderlab_N${n}_run${r}.txt"
+    # the time step LAMMPS used, so that both integrate the same trajectory length
+    if ! "$bender" --packing "$packing" --steps "$steps" --threads 1 --time-step "$dt" > "$out" 2>&1; then
+      echo "error: benderlab_granular failed on N=$n; its output: $out" >&2
+      tail -5 "$out" >&2
+      exit 1
+    fi
+    rate=$(awk '$1 == "particle_steps_per_second" {print $2; exit}' "$out")
+    [[ -n $rate ]] || { echo "error: no 'particle_steps_per_second <value>' line in $out" >&2; exit 1; }
+    rates+=("$rate")
+    if [[ -z $best_rate ]] || awk -v a="$rate" -v b="$best_rate" 'BEGIN {exit !(a > b)}'; then
+      best_rate=$rate
+      best_out=$out
+    fi
   done
+
   lammps_rate=$(awk -v n="$n" -v s="$steps" -v t="$best_time" 'BEGIN {printf "%.4g", n * s / t}')
   lammps_ns=$(awk -v n="$n" -v s="$steps" -v t="$best_time" 'BEGIN {printf "%.4g", t / (n * s) * 1e9}')
   start=$(sed -n 's/^STATE_START //p' "$best_log")
   end=$(sed -n 's/^STATE_END //p' "$best_log")
   builds=$(awk '/^Neighbor list builds/ {print $NF}' "$best_log")
   pair_share=$(awk '$1 == "Pair" && $2 == "|" {print $NF; exit}' "$best_log")
-  dt=$(sed -n 's/^PARAMETERS .*dt_s=\([^ ]*\).*/\1/p' "$best_log")
   echo "  LAMMPS: loop times ${times[*]} s for $steps steps (dt $dt s); best: $lammps_rate particle-steps/s, $lammps_ns ns/particle-step"
   echo "  LAMMPS: neighbour list builds $builds, pair share of the loop ${pair_share} %"
   echo "  LAMMPS start: $start"
   echo "  LAMMPS end:   $end"
 
-  # ---- benderlab ----
   bender_rate="n/a"
   ratio="n/a"
   if [[ $have_bender == 1 ]]; then
-    best_rate=
-    rates=()
-    for ((r = 1; r <= repeats; r++)); do
-      out="$work/benderlab_N${n}_run${r}.txt"
-      # the time step LAMMPS used, so that both integrate the same trajectory length
-      if ! "$bender" --packing "$packing" --steps "$steps" --threads 1 --time-step "$dt" > "$out" 2>&1; then
-        echo "error: benderlab_granular failed on N=$n; its output: $out" >&2
-        tail -5 "$out" >&2
-        exit 1
-      fi
-      rate=$(awk '$1 == "particle_steps_per_second" {print $2; exit}' "$out")
-      [[ -n $rate ]] || { echo "error: no 'particle_steps_per_second <value>' line in $out" >&2; exit 1; }
-      rates+=("$rate")
-      if [[ -z $best_rate ]] || awk -v a="$rate" -v b="$best_rate" 'BEGIN {exit !(a > b)}'; then
-        best_rate=$rate
-        best_out=$out
-      fi
-    done
     bender_rate=$(awk -v x="$best_rate" 'BEGIN {printf "%.4g", x}')
     ratio=$(awk -v a="$best_rate" -v b="$lammps_rate" 'BEGIN {printf "%.3g", a / b}')
     echo "  benderlab: particle-steps/s ${rates[*]}; its other output (best run):"

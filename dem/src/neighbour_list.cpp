@@ -71,6 +71,7 @@ void build_neighbour_list(const Box<D>& box, const Particles<D>& particles,
     });
     std::sort(found.begin(), found.end());
     built.partner.insert(built.partner.end(), found.begin(), found.end());
+    built.owner.insert(built.owner.end(), found.size(), static_cast<std::uint32_t>(i));
     built.first[i + 1] = static_cast<std::uint32_t>(built.partner.size());
   }
   carry_history(list, built, settings.keep_tangential_history, settings.keep_rolling_history);

@@ -17,6 +17,9 @@ template <int D> struct NeighbourList {
   // in increasing order, so the force sums do not depend on when the list was built.
   std::vector<std::uint32_t> first;
   std::vector<std::uint32_t> partner;
+  // The sphere i of each pair (first[owner[k]] <= k < first[owner[k] + 1]), so that the force loop
+  // can run over the pairs as one flat loop, without a loop per sphere whose exit it mispredicts.
+  std::vector<std::uint32_t> owner;
   // Contact history per pair, sized only when the contact law uses it.
   std::vector<Vec<D>> tangential_spring_m;
   std::vector<Vec<D>> rolling_spring_m;
