@@ -7,13 +7,15 @@
 #
 # For N = 5700 and 57000 it writes the packing, runs LAMMPS (lammps_granular.in) and
 # BUILD_DIR/bench/benderlab_granular on it (with LAMMPS's time step), and prints particle-steps
-# per second of both and their ratio.  LAMMPS's rate is N * steps / "Loop time" (the timed loop only, setup excluded);
-# benderlab_granular prints its own `particle_steps_per_second <value>`.
+# per second of both and their ratio: of the best runs, and the median of the ratios within each
+# turn (one run of each program, back to back).  LAMMPS's rate is N * steps / "Loop time" (the
+# timed loop only, setup excluded); benderlab_granular prints its own
+# `particle_steps_per_second <value>`.
 #
 # Environment (all optional):
 #   CASES="5700:14000 57000:1200"  N:steps pairs (>= 5 s of LAMMPS loop time each here)
-#   REPEATS=3      runs of each program per case, taking turns; the best (fastest) run counts: the
-#                  machine is shared, and the spread is printed
+#   REPEATS=3      turns per case (LAMMPS, then benderlab); the machine is shared, so the spread
+#                  is printed, with the best run of each and the ratio per turn
 #   WORK_DIR=DIR   keep packings and logs in DIR instead of a temporary folder, and reuse the
 #                  packings found there (made by the same make_packing.py, same N and seed)
 #   LMP=lmp        the LAMMPS executable
@@ -147,9 +149,17 @@ for case in $cases; do
 
   bender_rate="n/a"
   ratio="n/a"
+  median_ratio="n/a"
   if [[ $have_bender == 1 ]]; then
     bender_rate=$(awk -v x="$best_rate" 'BEGIN {printf "%.4g", x}')
     ratio=$(awk -v a="$best_rate" -v b="$lammps_rate" 'BEGIN {printf "%.3g", a / b}')
+    # the ratio within each turn, whose two runs met about the same host: robust to slow drifts
+    turn_ratios=()
+    for ((r = 0; r < repeats; r++)); do
+      turn_ratios+=("$(awk -v a="${rates[r]}" -v n="$n" -v s="$steps" -v t="${times[r]}" 'BEGIN {printf "%.3g", a * t / (n * s)}')")
+    done
+    median_ratio=$(printf '%s\n' "${turn_ratios[@]}" | sort -g | awk '{v[NR] = $1} END {printf "%.3g", NR % 2 ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2}')
+    echo "  benderlab/LAMMPS per turn: ${turn_ratios[*]}; median $median_ratio"
     echo "  benderlab: particle-steps/s ${rates[*]}; its other output (best run):"
     grep -v '^particle_steps_per_second' "$best_out" | sed 's/^/    /' || true
     bender_dt=$(awk '$1 == "time_step_s" {print $2; exit}' "$best_out")
@@ -160,14 +170,15 @@ for case in $cases; do
   else
     echo "  benderlab: not run (benderlab_granular not found in $build_dir/bench)"
   fi
-  rows+=("$n $steps $lammps_rate $lammps_ns $bender_rate $ratio")
+  rows+=("$n $steps $lammps_rate $lammps_ns $bender_rate $ratio $median_ratio")
   echo
 done
 
-printf '%-7s %-7s %-24s %-17s %-27s %s\n' "N" "steps" "LAMMPS particle-steps/s" "LAMMPS ns/p-step" "benderlab particle-steps/s" "benderlab/LAMMPS"
+printf '%-7s %-7s %-24s %-17s %-27s %-22s %s\n' "N" "steps" "LAMMPS particle-steps/s" "LAMMPS ns/p-step" \
+  "benderlab particle-steps/s" "benderlab/LAMMPS best" "median per turn"
 for row in "${rows[@]}"; do
   # shellcheck disable=SC2086
-  printf '%-7s %-7s %-24s %-17s %-27s %s\n' $row
+  printf '%-7s %-7s %-24s %-17s %-27s %-22s %s\n' $row
 done
 if [[ $have_bender == 0 ]]; then
   echo
