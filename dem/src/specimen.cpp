@@ -8,6 +8,7 @@
 #include <random>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace benderlab::dem {
 namespace {
@@ -53,20 +54,23 @@ void require_specimen_box(const System<2>& system) {
   for (std::size_t w = 0; ok && w < 4; ++w) ok = walls[w].name == names[w];
   if (!ok) {
     throw std::invalid_argument("specimen: the system needs the four walls bottom, top, left, right of "
-                                "square_box_walls (in that order), it has " + std::to_string(walls.size()) +
+                                "specimen_box_walls (in that order), it has " + std::to_string(walls.size()) +
                                 " walls");
   }
 }
 
-std::vector<Wall<2>> square_box_walls(double side_m) {
-  if (!(side_m > 0.0) || !std::isfinite(side_m)) {
-    throw std::invalid_argument("specimen box: side " + number_text(side_m) + " m must be finite and > 0");
+std::vector<Wall<2>> specimen_box_walls(double width_m, double height_m) {
+  for (const auto& [name, length] : {std::pair{"width", width_m}, std::pair{"height", height_m}}) {
+    if (!(length > 0.0) || !std::isfinite(length)) {
+      throw std::invalid_argument(std::string("specimen box: ") + name + " " + number_text(length) +
+                                  " m must be finite and > 0");
+    }
   }
   std::vector<Wall<2>> walls(4);
   walls[index_of(BoxWall::bottom)] = {"bottom", Vec<2>(0.0, 1.0), 0.0, {}, Vec<2>::Zero()};
-  walls[index_of(BoxWall::top)] = {"top", Vec<2>(0.0, -1.0), -side_m, {}, Vec<2>::Zero()};
+  walls[index_of(BoxWall::top)] = {"top", Vec<2>(0.0, -1.0), -height_m, {}, Vec<2>::Zero()};
   walls[index_of(BoxWall::left)] = {"left", Vec<2>(1.0, 0.0), 0.0, {}, Vec<2>::Zero()};
-  walls[index_of(BoxWall::right)] = {"right", Vec<2>(-1.0, 0.0), -side_m, {}, Vec<2>::Zero()};
+  walls[index_of(BoxWall::right)] = {"right", Vec<2>(-1.0, 0.0), -width_m, {}, Vec<2>::Zero()};
   return walls;
 }
 
@@ -113,25 +117,30 @@ SceneState<2> generate_gas(const InteractionParameters& parameters, const GasSet
     throw std::invalid_argument("gas generation: gap " + number_text(settings.gap_m) + " m must be finite and >= 0");
   }
   if (settings.attempts_per_rod < 1) throw std::invalid_argument("gas generation: attempts per rod must be >= 1");
+  require_positive(settings.height_to_width, "height to width ratio", "");
 
   const double radius = settings.radius_m;
   const double overlap = parameters.bond_rest_overlap_m;
   const double rod_area = straight_rod_area_m2(settings.spheres_per_rod, radius, overlap);
-  const double side = std::sqrt((1.0 + settings.void_ratio) * settings.rod_count * rod_area);
+  const double area = (1.0 + settings.void_ratio) * settings.rod_count * rod_area;
+  const double width = std::sqrt(area / settings.height_to_width);
+  const double height = settings.height_to_width * width; // equal to width for the square box
 
   const AlignedRods rods{settings.spheres_per_rod, 2.0 * radius - overlap, 2.0 * radius + settings.gap_m};
   const double half_span = 0.5 * (settings.spheres_per_rod - 1) * rods.spacing_m;
   const double clearance = radius + settings.gap_m; // from a sphere centre to a wall
   const double x_low = clearance + half_span;
   const double z_low = clearance;
-  if (!(side - x_low > x_low)) {
+  if (!(width - x_low > x_low) || !(height - z_low > z_low)) {
     throw std::invalid_argument("gas generation: a rod of " + number_text(2.0 * (half_span + radius)) +
-                                " m with gap " + number_text(settings.gap_m) + " m does not fit in the box of side " +
-                                number_text(side) + " m (void ratio " + number_text(settings.void_ratio) + ")");
+                                " m with gap " + number_text(settings.gap_m) + " m does not fit in the box of " +
+                                number_text(width) + " x " + number_text(height) + " m (void ratio " +
+                                number_text(settings.void_ratio) + ", height to width " +
+                                number_text(settings.height_to_width) + ")");
   }
   std::mt19937_64 random(settings.seed);
-  std::uniform_real_distribution<double> x_position(x_low, side - x_low);
-  std::uniform_real_distribution<double> z_position(z_low, side - z_low);
+  std::uniform_real_distribution<double> x_position(x_low, width - x_low);
+  std::uniform_real_distribution<double> z_position(z_low, height - z_low);
 
   std::vector<Vec<2>> centres;
   centres.reserve(static_cast<std::size_t>(settings.rod_count));
@@ -155,8 +164,8 @@ SceneState<2> generate_gas(const InteractionParameters& parameters, const GasSet
   SceneState<2> scene;
   scene.parameters = parameters;
   scene.box.lower_m = Vec<2>::Zero();
-  scene.box.upper_m = Vec<2>(side, side);
-  scene.walls = square_box_walls(side);
+  scene.box.upper_m = Vec<2>(width, height);
+  scene.walls = specimen_box_walls(width, height);
   for (const Vec<2>& centre : centres) {
     RodSpec<2> rod;
     rod.centre_m = centre;

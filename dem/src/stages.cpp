@@ -131,10 +131,11 @@ StageReport compress_isotropically(System<2>& system, const IsotropicCompression
   require_specimen_box(system);
   require_finite(settings.wall_speed_m_s, stage, "wall speed", "m/s", true);
   require_finite(settings.interactions_per_rod, stage, "interactions per rod", "", true);
+  require_finite(settings.height_to_width, stage, "height to width ratio", "", true);
   require_positive_count(settings.check_interval_steps, stage, "check interval");
   require_positive_count(settings.max_steps, stage, "max steps");
   system.set_background_damping(settings.background_damping_kg_s);
-  set_wall_speeds(system, settings.wall_speed_m_s, settings.wall_speed_m_s);
+  set_wall_speeds(system, settings.wall_speed_m_s, settings.wall_speed_m_s / settings.height_to_width);
   if (!settings.affine_velocity_given) add_affine_velocity(system, 1.0);
   const auto stop_moving = [&] {
     add_affine_velocity(system, -1.0); // at the walls' speeds, so before they stop
@@ -143,10 +144,21 @@ StageReport compress_isotropically(System<2>& system, const IsotropicCompression
 
   ProgressMeter meter(progress);
   std::ostringstream state;
+  const double solid_area = solid_area_m2(system.particles());
   for (std::uint64_t steps = 0; steps < settings.max_steps;) {
     const std::uint64_t chunk = std::min(settings.check_interval_steps, settings.max_steps - steps);
     system.run(chunk);
     steps += chunk;
+    if (box_area_m2(system) <= solid_area) {
+      // The walls have crushed the rods: no void is left to measure, and nothing to report.
+      stop_moving();
+      std::ostringstream msg;
+      msg << stage << ": after " << steps << " steps the box (" << box_width_m(system) << " x "
+          << box_height_m(system) << " m) is smaller than the rods' area " << solid_area
+          << " m^2 and the transition was not reached (" << state.str()
+          << "); a box too narrow for the rods to reach the criterion, or walls too fast";
+      throw std::runtime_error(msg.str());
+    }
     const double top = vertical_stress_pa(system);
     const double right = horizontal_stress_pa(system);
     const Coordination c = coordination(system);

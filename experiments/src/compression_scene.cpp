@@ -17,7 +17,8 @@ double positive_or(StrictTable& t, std::string_view key, double fallback) {
 }
 
 dem::GasSettings read_specimen(StrictTable& t) {
-  t.take_only({"rods", "sphere_count", "radius_m", "density_kg_m3", "charges", "void_ratio", "seed", "gap_m"});
+  t.take_only({"rods", "sphere_count", "radius_m", "density_kg_m3", "charges", "void_ratio", "seed", "gap_m",
+               "height_to_width"});
   dem::GasSettings g;
   g.rod_count = static_cast<int>(optional_count(t, "rods", static_cast<std::uint64_t>(g.rod_count)));
   g.spheres_per_rod = static_cast<int>(optional_count(t, "sphere_count", static_cast<std::uint64_t>(g.spheres_per_rod)));
@@ -30,6 +31,7 @@ dem::GasSettings read_specimen(StrictTable& t) {
     g.seed = static_cast<std::uint64_t>(*seed);
   }
   g.gap_m = non_negative_or(t, "gap_m", g.gap_m);
+  g.height_to_width = positive_or(t, "height_to_width", g.height_to_width);
   return g;
 }
 
@@ -133,6 +135,7 @@ CompressionScene parse_compression_scene(std::string_view text, const std::files
   }
   if (auto t = root.optional_table("specimen")) scene.specimen = read_specimen(*t);
   if (auto t = root.optional_table("isotropic")) scene.isotropic = read_isotropic(*t);
+  scene.isotropic.height_to_width = scene.specimen.height_to_width; // the box keeps its shape
   if (auto t = root.optional_table("relaxation")) scene.relaxation = read_relaxation(*t);
   StrictTable oedometer = required_table(root, "oedometer");
   read_oedometer(oedometer, scene);

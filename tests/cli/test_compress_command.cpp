@@ -108,6 +108,7 @@ TEST_CASE("compress runs a reduced scene into a curve pictures and snapshots", "
 
 TEST_CASE("compress with a bad scene exits 1 naming file and line and writes nothing", "[cli][compress]") {
   const ScratchFolder scratch("compress-bad");
+  std::size_t typo_line = 0;
   {
     std::ifstream good(reduced_scene);
     std::stringstream text;
@@ -115,6 +116,7 @@ TEST_CASE("compress with a bad scene exits 1 naming file and line and writes not
     std::string scene = text.str();
     const auto at = scene.find("wall_step_m");
     REQUIRE(at != std::string::npos);
+    typo_line = 1 + static_cast<std::size_t>(std::count(scene.begin(), scene.begin() + static_cast<std::ptrdiff_t>(at), '\n'));
     scene.replace(at, 11, "wall_stp_m");
     std::ofstream(scratch / "typo.toml") << scene;
   }
@@ -122,7 +124,7 @@ TEST_CASE("compress with a bad scene exits 1 naming file and line and writes not
   const CliResult r = run_cli("compress " + in_quotes(scratch / "typo.toml") + " --output " + in_quotes(out));
   CHECK(r.exit_code == 1);
   INFO(r.err);
-  CHECK(r.err.find("typo.toml:39:1: oedometer.wall_stp_m: unknown key (oedometer takes wall_step_m") !=
-        std::string::npos);
+  CHECK(r.err.find("typo.toml:" + std::to_string(typo_line) +
+                    ":1: oedometer.wall_stp_m: unknown key (oedometer takes wall_step_m") != std::string::npos);
   CHECK_FALSE(std::filesystem::exists(out));
 }

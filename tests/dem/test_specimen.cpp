@@ -81,6 +81,32 @@ TEST_CASE("gas rods lie along x inside the walls without touching at void ratio 
   CHECK(std::count(p.charge.begin(), p.charge.end(), 1) == 80); // two positive ends per rod
 }
 
+TEST_CASE("a tall gas box has the asked shape, the void ratio and every rod inside", "[dem][specimen]") {
+  GasSettings g = reduced_gas(40, 11);
+  g.height_to_width = 3.0;
+  const SceneState<2> scene = generate_gas(thesis_table_3_1(0.5, 0.0), g);
+  const double width = -scene.walls[index_of(BoxWall::right)].offset_m;
+  const double height = -scene.walls[index_of(BoxWall::top)].offset_m;
+  CHECK(height == Approx(3.0 * width).epsilon(1e-15));
+  CHECK(scene.box.upper_m.x() == width);
+  CHECK(scene.box.upper_m.y() == height);
+  // Same rods, same void ratio, so the same area as the square box of the same settings.
+  const SceneState<2> square = generate_gas(thesis_table_3_1(0.5, 0.0), reduced_gas(40, 11));
+  const double side = -square.walls[index_of(BoxWall::top)].offset_m;
+  CHECK(width * height == Approx(side * side).epsilon(1e-14));
+  CHECK(void_ratio(scene.particles, width * height) == Approx(20.0).margin(1e-9));
+  double highest = 0.0;
+  for (std::size_t i = 0; i < scene.particles.size(); ++i) {
+    for (const Wall<2>& wall : scene.walls) {
+      REQUIRE(wall.normal.dot(scene.particles.position[i]) - wall.offset_m >= radius_m + g.gap_m - 1e-15);
+    }
+    highest = std::max(highest, scene.particles.position[i].y());
+  }
+  CHECK(highest > side); // rods fill the tall box, not just its square bottom
+  g.height_to_width = 0.0;
+  CHECK_THROWS_WITH(generate_gas(thesis_table_3_1(0.5, 0.0), g), Catch::Contains("height to width ratio = 0"));
+}
+
 TEST_CASE("gas generation repeats with a seed and differs between seeds", "[dem][specimen]") {
   const InteractionParameters parameters = thesis_table_3_1(0.5, 0.0);
   const SceneState<2> a = generate_gas(parameters, reduced_gas(30, 5));
@@ -107,5 +133,6 @@ TEST_CASE("gas generation refuses settings it cannot build", "[dem][specimen]") 
   InteractionParameters deep = parameters;
   deep.bond_rest_overlap_m = 1.2 * radius_m;
   CHECK_THROWS_WITH(generate_gas(deep, reduced_gas(10, 1)), Catch::Contains("overlap"));
-  CHECK_THROWS_WITH(square_box_walls(0.0), Catch::Contains("side 0 m"));
+  CHECK_THROWS_WITH(specimen_box_walls(0.0, 1e-5), Catch::Contains("width 0 m"));
+  CHECK_THROWS_WITH(specimen_box_walls(1e-5, -1.0), Catch::Contains("height -1 m"));
 }

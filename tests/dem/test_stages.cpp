@@ -18,9 +18,11 @@ constexpr double diameter_m = 1e-6; // slab thickness of the stresses: one spher
 
 // A reduced specimen: short rods (7 spheres) so each test runs in well under a second; water at
 // pH 4 (kCoul 0.5 N/m, edges positive).
-System<2> reduced_gas(double coulomb_n_m = 0.5, RodCharges charges = RodCharges::ends_positive) {
+System<2> reduced_gas(double coulomb_n_m = 0.5, RodCharges charges = RodCharges::ends_positive,
+                      double height_to_width = 1.0, int rod_count = 12) {
   GasSettings g;
-  g.rod_count = 12;
+  g.height_to_width = height_to_width;
+  g.rod_count = rod_count;
   g.spheres_per_rod = 7;
   g.charges = charges;
   g.seed = 21;
@@ -31,6 +33,9 @@ IsotropicCompressionSettings quick_compression() {
   IsotropicCompressionSettings s;
   s.wall_speed_m_s = 10.0;
   s.max_steps = 200'000;
+  // Without drag these 12 short rods pack to e 0.66 (the reduced scene's note); the later
+  // stages need a looser specimen to load.
+  s.background_damping_kg_s = 3.16e-10;
   return s;
 }
 
@@ -98,6 +103,39 @@ TEST_CASE("isotropic compression stops at the fluid-solid transition", "[dem][st
   CHECK(system.parameters().background_damping_kg_s == settings.background_damping_kg_s);
   CHECK(!log.fractions.empty());
   CHECK(log.monotone_in_unit_interval());
+}
+
+TEST_CASE("isotropic compression of a tall box keeps its shape", "[dem][stages]") {
+  // 24 rods, twice as tall as wide: the box is about 7 rod lengths wide.
+  System<2> system = reduced_gas(0.5, RodCharges::ends_positive, 2.0, 24);
+  const double width = box_width_m(system);
+  const double height = box_height_m(system);
+  REQUIRE(height == Approx(2.0 * width).epsilon(1e-15));
+  IsotropicCompressionSettings settings = quick_compression();
+  settings.height_to_width = 2.0;
+  const StageReport r = compress_isotropically(system, settings);
+  CHECK(r.stop == StageStop::fluid_solid_transition);
+  // The top wall travelled speed x time, the right one half of it: equal strain rates.
+  const double travel = settings.wall_speed_m_s * static_cast<double>(r.steps) * system.time_step_s();
+  CHECK(travel > 0.2 * height);
+  CHECK(box_height_m(system) == Approx(height - travel).epsilon(1e-9));
+  CHECK(box_width_m(system) == Approx(width - travel / 2.0).epsilon(1e-9));
+  CHECK(box_height_m(system) == Approx(2.0 * box_width_m(system)).epsilon(1e-9));
+  CHECK(r.void_ratio < 20.0);
+  settings.height_to_width = -1.0;
+  CHECK_THROWS_WITH(compress_isotropically(system, settings), Catch::Contains("height to width ratio = -1"));
+}
+
+TEST_CASE("isotropic compression stops when the walls crush rods that never reach the transition",
+          "[dem][stages]") {
+  // 12 short rods in a box 3 times taller than wide stack up in a column: 2.5 partners each,
+  // never the 3 of the criterion, so the walls close in until the box is smaller than the rods.
+  System<2> system = reduced_gas(0.5, RodCharges::ends_positive, 3.0);
+  IsotropicCompressionSettings settings = quick_compression();
+  settings.height_to_width = 3.0;
+  CHECK_THROWS_WITH(compress_isotropically(system, settings),
+                    Catch::Contains("is smaller than the rods' area") && Catch::Contains("transition was not reached"));
+  for (const Wall<2>& wall : system.walls()) CHECK(wall.motion.velocity_m_s == 0.0);
 }
 
 TEST_CASE("isotropic compression gives rods the affine velocity of their centre", "[dem][stages]") {
@@ -251,7 +289,7 @@ TEST_CASE("unloading stops when the top wall is free and the side walls hold the
   rod.centre_m = Vec<2>(2.0e-6 - 0.05e-6, radius - 2e-9); // rod 8 R = 4 um long, ends 50 nm in the walls
   add_rod(rod, scene.particles, scene.bonds);
   const double side = 2.0 * rod.centre_m.x();
-  scene.walls = square_box_walls(side);
+  scene.walls = specimen_box_walls(side, side);
   scene.box.upper_m = Vec<2>(side, side);
   System<2> system(scene, {});
   system.set_background_damping(3e-7); // settles on the springs within ~1000 steps

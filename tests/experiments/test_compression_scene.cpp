@@ -120,6 +120,12 @@ TEST_CASE("a compression scene file gives the settings it names", "[experiments]
   CHECK(s.oedometer.max_steps == 3'000'000);
   // A key added after the fixture's line numbers were fixed, so set by an edit.
   CHECK(parse(edited("max_steps = 3000000", "max_steps = 3000000\nfree_wall_steps = 7000")).oedometer.free_wall_steps == 7000);
+  // The box shape goes to the gas and to the isotropic compression, which keeps it.
+  const CompressionScene tall = parse(edited("gap_m = 0.3e-6", "gap_m = 0.3e-6\nheight_to_width = 2.5"));
+  CHECK(tall.specimen.height_to_width == 2.5);
+  CHECK(tall.isotropic.height_to_width == 2.5);
+  CHECK(s.specimen.height_to_width == 1.0);
+  CHECK(s.isotropic.height_to_width == 1.0);
 
   REQUIRE(s.path.size() == 3);
   CHECK(s.path[0].direction == LegDirection::load);
@@ -150,6 +156,7 @@ TEST_CASE("a compression scene leaves what it does not name at the stage default
   // Table 3.1 values the stages default to, written out so a changed default shows here.
   CHECK(s.isotropic.wall_speed_m_s == dem::IsotropicCompressionSettings{}.wall_speed_m_s);
   CHECK(s.isotropic.interactions_per_rod == 3.0);
+  CHECK(s.isotropic.background_damping_kg_s == 0.0); // no drag: it piles the gas up at the walls
   CHECK(s.relaxation.background_damping_kg_s == 3.16e-9);
   CHECK(s.relaxation.kinetic_to_elastic == 1e-5);
   CHECK(s.oedometer.wall_step_m == 1.6e-11);
@@ -201,6 +208,8 @@ TEST_CASE("a compression scene refuses values the stages would refuse", "[experi
   CHECK_THROWS_WITH(parse(edited("charges = \"all_negative\"", "charges = \"negative\"")),
                     Catch::Contains("specimen.charges: expected \"none\", \"all_negative\" or \"ends_positive\""));
   CHECK_THROWS_WITH(parse(edited("seed = 7", "seed = -7")), Catch::Contains("specimen.seed: must be an integer >= 0"));
+  CHECK_THROWS_WITH(parse(edited("gap_m = 0.3e-6", "gap_m = 0.3e-6\nheight_to_width = 0.0")),
+                    Catch::Contains("scene.toml:26:19: specimen.height_to_width: must be > 0, found 0"));
   CHECK_THROWS_WITH(parse(edited("bond_rest_overlap_m = 0.4e-6", "bond_rest_overlap_m = 0.0")),
                     Catch::Contains("scene.toml:2:23: bond_rest_overlap_m: rods need bond_rest_overlap_m > 0"));
   // Beyond R the straight-rod area double counts (dem/specimen.hpp).

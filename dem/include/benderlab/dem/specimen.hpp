@@ -25,16 +25,16 @@ namespace benderlab::dem {
 enum class BoxWall : std::size_t { bottom = 0, top = 1, left = 2, right = 3 };
 inline constexpr std::size_t index_of(BoxWall wall) { return static_cast<std::size_t>(wall); }
 
-// Four walls around [0, side_m] x [0, side_m], normals pointing into the box: bottom z = 0,
-// top z = side_m (normal (0, -1), offset -side_m), left x = 0, right x = side_m.
-std::vector<Wall<2>> square_box_walls(double side_m);
+// Four walls around [0, width_m] x [0, height_m], normals pointing into the box: bottom z = 0,
+// top z = height_m (normal (0, -1), offset -height_m), left x = 0, right x = width_m.
+std::vector<Wall<2>> specimen_box_walls(double width_m, double height_m);
 
-// Throws std::invalid_argument unless the system's walls are those of square_box_walls (by name
+// Throws std::invalid_argument unless the system's walls are those of specimen_box_walls (by name
 // and order), which the stages and the functions below rely on.
 void require_specimen_box(const System<2>& system);
 
 // Current extent of the four-wall box of a specimen (m, m^2), from the walls' offsets. Throws
-// std::invalid_argument when the system does not have the four walls of square_box_walls.
+// std::invalid_argument when the system does not have the four walls of specimen_box_walls.
 double box_width_m(const System<2>& system);
 double box_height_m(const System<2>& system);
 double box_area_m2(const System<2>& system);
@@ -52,13 +52,17 @@ struct GasSettings {
   RodCharges charges = RodCharges::ends_positive;
   double void_ratio = 20.0;       // the "gas" state of 3.4.1
   double gap_m = 0.5e-6;          // smallest surface gap between rods and to walls at placement
+  // Box height / width: 1 is the thesis' square box; a taller box gives a specimen tall enough
+  // for the virtual bender test in one piece (docs/virtual-bender-test.md).
+  double height_to_width = 1.0;
   std::uint64_t seed = 1;
   int attempts_per_rod = 100000;  // rejection-sampling cap before giving up with an error
 };
 
 // A specimen in the gas state: the rods (bond overlap = parameters.bond_rest_overlap_m, at rest)
-// in the walled square box, with `parameters` (validated). The box side is
-// sqrt((1 + e) x rod_count x straight_rod_area_m2). The same settings give the same scene.
+// in the walled box, with `parameters` (validated). The box area is
+// (1 + e) x rod_count x straight_rod_area_m2, its height height_to_width times its width. The
+// same settings give the same scene.
 // Throws std::invalid_argument naming the setting that is out of range, or when a rod cannot be
 // placed within the attempt cap (the void ratio is too small for the gap).
 SceneState<2> generate_gas(const InteractionParameters& parameters, const GasSettings& settings);

@@ -72,8 +72,13 @@ struct IsotropicCompressionSettings {
   // Inward speed of the top and right walls. The thesis gives none; at 5 m/s (0.26 nm per step)
   // a 30-rod specimen prepares in seconds (docs/specimen-preparation.md for the rate dependence).
   double wall_speed_m_s = 5.0;
-  double background_damping_kg_s = 3.16e-10; // Table 3.1's compression value (thesis silent here)
+  // None by default: a drag slows the rods below the affine velocity they were given, the walls
+  // catch up and the gas piles up at them (docs/specimen-preparation.md). The thesis is silent.
+  double background_damping_kg_s = 0.0;
   double interactions_per_rod = 3.0;         // transition: mean rods each rod interacts with
+  // Of the box (GasSettings::height_to_width): the right wall moves at wall_speed_m_s divided by
+  // it, so that width and height shrink at the same strain rate and the box keeps its shape.
+  double height_to_width = 1.0;
   std::uint64_t check_interval_steps = 200;
   std::uint64_t max_steps = 50'000'000;
   // True when going on with a compression that was abandoned part-way: the rods carry the affine
@@ -101,13 +106,16 @@ struct OneDimensionalSettings {
   std::uint64_t free_wall_steps = 50'000;
 };
 
-// Progress estimate: the interactions per rod over the transition value.
 // The stress a 1-D stage compares with its target: the lower of the top and bottom wall stresses
 // when loading, the higher when unloading, so the load has crossed the whole specimen.
 inline double controlled_stress_pa(double top_pa, double bottom_pa, bool loading) {
   return loading ? std::min(top_pa, bottom_pa) : std::max(top_pa, bottom_pa);
 }
 
+// Progress estimate: the interactions per rod over the transition value. Throws StageError at
+// the step cap, and std::runtime_error when the box has become smaller than the rods' area
+// before the transition (a box too narrow for its rods to reach the criterion: 12 short rods in a
+// box 3 times taller than wide stack up in a column with 2.5 partners each, measured).
 StageReport compress_isotropically(System<2>& system, const IsotropicCompressionSettings& settings,
                                    const StageProgress& progress = {});
 
