@@ -111,7 +111,8 @@ void write_configuration_plot(const dem::System<2>& system, const std::string& t
     draw_interactions(found, dem::InteractionKind::mechanical, contact, 4);    // open circle
     draw_interactions(found, dem::InteractionKind::long_range, long_range, 5); // cross
     plcol0(black);
-    plmtex("b", 5.0, 0.0, 0.0, "o mechanical contact   x electro-chemical interaction   red + / blue - spheres");
+    // Centred under the frame: from its left edge the key ran off the page of a tall specimen.
+    plmtex("b", 5.0, 0.5, 0.5, "o mechanical contact   x electro-chemical interaction   red + / blue - spheres");
   });
 }
 
