@@ -21,12 +21,15 @@ permittivity() {
 
 one_fluid() {
   local fluid=$1 dir="$out/$1"
-  "$benderlab" compress "experiments/chapter4/$fluid.toml" --output "$dir" > "$out/$fluid.compress.txt" 2> "$out/$fluid.log"
+  # (set -e does not act inside a function called from ||: each failure returns by hand)
+  "$benderlab" compress "experiments/chapter4/$fluid.toml" --output "$dir" > "$out/$fluid.compress.txt" \
+    2> "$out/$fluid.log" || return 1
   for snapshot in "$dir"/snapshot_hold_*kPa.h5 "$dir"/snapshot_load_1_64kPa.h5; do
+    [[ -e $snapshot ]] || continue # an unmatched pattern (no such hold)
     local name
     name=$(basename "$snapshot" .h5)
     "$benderlab" bender "$snapshot" --permittivity "$(permittivity "$fluid")" --json \
-      --output "$dir/bender_${name#snapshot_}" > "$dir/bender_${name#snapshot_}.json" 2>> "$out/$fluid.log"
+      --output "$dir/bender_${name#snapshot_}" > "$dir/bender_${name#snapshot_}.json" 2>> "$out/$fluid.log" || return 1
   done
   echo "chapter4: $fluid done" >&2
 }

@@ -58,6 +58,8 @@ def main(out):
             continue
         unique.append(r)
     rows = unique
+    if not rows:
+        sys.exit(f"tabulate: no bender_*.json results under {out}/<fluid>/: every fluid failed (see its .log)")
     with open(out / "chapter4.csv", "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=list(rows[0]))
         w.writeheader()
