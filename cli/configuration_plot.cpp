@@ -2,6 +2,8 @@
 
 #include "png_canvas.hpp"
 
+#include "force_carrying.hpp"
+
 #include "benderlab/dem/measurements.hpp"
 
 #include <plplot/plplot.h>
@@ -14,7 +16,8 @@
 namespace benderlab::cli {
 namespace {
 
-constexpr PLINT white = 0, black = 1, positive = 2, negative = 3, neutral = 4, contact = 5, long_range = 6;
+constexpr PLINT white = 0, black = 1, positive = 2, negative = 3, neutral = 4, contact = 5, long_range = 6,
+                unloaded = 7, loaded_long_range = 8;
 constexpr double micrometre = 1e6; // metres to the plot's unit
 
 void set_colours() {
@@ -25,6 +28,8 @@ void set_colours() {
   plscol0(neutral, 127, 127, 127);
   plscol0(contact, 0, 0, 0);
   plscol0(long_range, 44, 160, 44);
+  plscol0(unloaded, 200, 200, 200);
+  plscol0(loaded_long_range, 110, 110, 110);
 }
 
 struct Frame {
@@ -85,23 +90,39 @@ void draw_interactions(const std::vector<dem::Interaction<2>>& found, dem::Inter
   plpoin(static_cast<PLINT>(x.size()), x.data(), z.data(), symbol);
 }
 
+// The frame around the packing and its walls, axes in micrometres at the packing's aspect.
+void draw_axes(const Frame& f, const std::string& title) {
+  plschr(0.0, 0.8);
+  pladv(0);
+  const double aspect = (f.z_hi - f.z_lo) / (f.x_hi - f.x_lo);
+  plvpas(0.1, 0.95, 0.1, 0.9, aspect);
+  plwind(micrometre * f.x_lo, micrometre * f.x_hi, micrometre * f.z_lo, micrometre * f.z_hi);
+  plcol0(black);
+  plbox("bcnst", 0.0, 0, "bcnstv", 0.0, 0);
+  pllab("x (um)", "z (um)", title.c_str());
+}
+
+// Centred under the frame: from its left edge the key ran off the page of a tall specimen.
+void draw_key(const char* key) {
+  plcol0(black);
+  plmtex("b", 5.0, 0.5, 0.5, key);
+}
+
+Frame frame_with_walls(const dem::System<2>& system) {
+  Frame f = frame_of(system.particles());
+  include_walls(system.walls(), f);
+  return f;
+}
+
 } // namespace
 
 void write_configuration_plot(const dem::System<2>& system, const std::string& title,
                               const std::filesystem::path& png) {
   const dem::Particles<2>& p = system.particles();
-  Frame f = frame_of(p);
-  include_walls(system.walls(), f);
+  const Frame f = frame_with_walls(system);
   const auto found = dem::interactions(system);
   render_png(png, {1000, 1000}, set_colours, [&] {
-    plschr(0.0, 0.8);
-    pladv(0);
-    const double aspect = (f.z_hi - f.z_lo) / (f.x_hi - f.x_lo);
-    plvpas(0.1, 0.95, 0.1, 0.9, aspect);
-    plwind(micrometre * f.x_lo, micrometre * f.x_hi, micrometre * f.z_lo, micrometre * f.z_hi);
-    plcol0(black);
-    plbox("bcnst", 0.0, 0, "bcnstv", 0.0, 0);
-    pllab("x (um)", "z (um)", title.c_str());
+    draw_axes(f, title);
     for (std::size_t i = 0; i < p.size(); ++i) {
       plcol0(p.charge[i] > 0 ? positive : p.charge[i] < 0 ? negative : neutral);
       const double r = micrometre * p.radius[i];
@@ -110,9 +131,25 @@ void write_configuration_plot(const dem::System<2>& system, const std::string& t
     draw_walls(system.walls(), f);
     draw_interactions(found, dem::InteractionKind::mechanical, contact, 4);    // open circle
     draw_interactions(found, dem::InteractionKind::long_range, long_range, 5); // cross
-    plcol0(black);
-    // Centred under the frame: from its left edge the key ran off the page of a tall specimen.
-    plmtex("b", 5.0, 0.5, 0.5, "o mechanical contact   x electro-chemical interaction   red + / blue - spheres");
+    draw_key("o mechanical contact   x electro-chemical interaction   red + / blue - spheres");
+  });
+}
+
+void write_force_chain_plot(const dem::System<2>& system, const std::string& title, const std::filesystem::path& png) {
+  const dem::Particles<2>& p = system.particles();
+  const Frame f = frame_with_walls(system);
+  const auto found = dem::interactions(system);
+  const std::vector<bool> carrying = force_carrying_spheres(system);
+  render_png(png, {1000, 1000}, set_colours, [&] {
+    draw_axes(f, title);
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      plcol0(carrying[i] ? black : unloaded);
+      const double r = micrometre * p.radius[i];
+      plarc(micrometre * p.position[i].x(), micrometre * p.position[i].y(), r, r, 0.0, 360.0, 0.0, carrying[i]);
+    }
+    draw_walls(system.walls(), f);
+    draw_interactions(found, dem::InteractionKind::long_range, loaded_long_range, 5); // cross
+    draw_key("black: force-carrying rods   light: the others   x: loaded electro-chemical interactions");
   });
 }
 

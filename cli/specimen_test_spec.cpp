@@ -1,6 +1,7 @@
 #include "specimen_test_spec.hpp"
 
 #include "configuration_plot.hpp"
+#include "force_carrying.hpp"
 #include "progress_bar.hpp"
 
 #include "benderlab/dem/measurements.hpp"
@@ -9,7 +10,6 @@
 #include "benderlab/models/effective_density.hpp"
 
 #include <filesystem>
-#include <set>
 
 #include <fmt/core.h>
 
@@ -32,24 +32,6 @@ std::string relax_for_test(dem::System<2>& specimen) {
   return what;
 }
 
-namespace {
-
-// Rods (a sphere without a rod counts as its own) with a mechanical contact with another rod:
-// the "loaded" particles of thesis 4.x that carry the force chains.
-double force_carrying_fraction(const dem::System<2>& specimen) {
-  const dem::Particles<2>& p = specimen.particles();
-  const auto particle = [&](std::uint32_t i) { return p.rod[i] == dem::no_rod ? -1 - static_cast<std::int64_t>(i) : p.rod[i]; };
-  std::set<std::int64_t> all, loaded;
-  for (std::uint32_t i = 0; i < p.size(); ++i) all.insert(particle(i));
-  for (const auto& c : dem::interactions(specimen)) {
-    if (c.kind != dem::InteractionKind::mechanical) continue;
-    loaded.insert(particle(c.first));
-    loaded.insert(particle(c.second));
-  }
-  return static_cast<double>(loaded.size()) / static_cast<double>(all.size());
-}
-
-} // namespace
 
 VirtualTestSpec specimen_test_spec(const std::string& title, const dem::System<2>& specimen,
                                    const dem::SystemSettings& system, const waves::SpecimenBenderSettings& settings,
@@ -120,6 +102,7 @@ VirtualTestSpec specimen_test_spec(const std::string& title, const dem::System<2
 void write_tested_configuration(const dem::System<2>& specimen, const std::string& title, const std::string& dir) {
   std::filesystem::create_directories(dir);
   write_configuration_plot(specimen, title + ": as tested", std::filesystem::path(dir) / "configuration.png");
+  write_force_chain_plot(specimen, title + ": force chains", std::filesystem::path(dir) / "force_chains.png");
 }
 
 void add_specimen_test_options(CLI::App& sub, waves::SpecimenBenderSettings& s) {

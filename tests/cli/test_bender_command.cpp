@@ -70,6 +70,7 @@ TEST_CASE("bender tests a compression hold point and reports every method", "[cl
   CHECK(doc.at("static_mean_field_g_pa").get<double>() > 0.0);
   CHECK(std::filesystem::exists(scratch / "test" / "shot.csv"));
   CHECK(std::filesystem::exists(scratch / "test" / "configuration.png"));
+  CHECK(std::filesystem::exists(scratch / "test" / "force_chains.png"));
   // Packing measures and the effective density (thesis eq. 4.11 at the specimen's stress).
   const auto& specimen = doc.at("specimen");
   const double loaded = specimen.at("force_carrying_rod_fraction").get<double>();
