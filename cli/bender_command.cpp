@@ -33,7 +33,7 @@ int run_bender(const BenderArgs& a) {
   const std::string relaxation = relax_for_test(specimen);
   VirtualTestSpec spec = specimen_test_spec(a.snapshot, specimen, s.settings, a.settings, a.permittivity);
   spec.notes.push_back(relaxation);
-  write_tested_configuration(specimen, a.snapshot, a.output);
+  spec.pictures = write_tested_configuration(specimen, a.snapshot, a.output);
   if (a.stack > 1)
     spec.notes.push_back(fmt::format("column of {} copies of the snapshot's specimen stacked along z and relaxed "
                                      "(waves/stacked_specimen.hpp)",

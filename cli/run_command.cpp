@@ -47,10 +47,10 @@ VirtualTestSpec clay_spec(const RunArgs& a) {
   bars.finish();
   dem::System<2> specimen(*loaded, scene.system);
   const std::string relaxation = relax_for_test(specimen);
-  write_tested_configuration(specimen, scene.title, a.output);
   constexpr double water_permittivity = 80.0; // the built-in fluid (physics.md, Table 3.2)
   VirtualTestSpec spec = specimen_test_spec(scene.title, specimen, scene.system, a.settings, water_permittivity);
   spec.notes.push_back(relaxation);
+  spec.pictures = write_tested_configuration(specimen, scene.title, a.output);
   return spec;
 }
 

@@ -99,10 +99,14 @@ VirtualTestSpec specimen_test_spec(const std::string& title, const dem::System<2
   return spec;
 }
 
-void write_tested_configuration(const dem::System<2>& specimen, const std::string& title, const std::string& dir) {
+std::vector<std::filesystem::path> write_tested_configuration(const dem::System<2>& specimen, const std::string& title,
+                                                              const std::string& dir) {
   std::filesystem::create_directories(dir);
-  write_configuration_plot(specimen, title + ": as tested", std::filesystem::path(dir) / "configuration.png");
-  write_force_chain_plot(specimen, title + ": force chains", std::filesystem::path(dir) / "force_chains.png");
+  const std::filesystem::path configuration = std::filesystem::path(dir) / "configuration.png";
+  const std::filesystem::path chains = std::filesystem::path(dir) / "force_chains.png";
+  write_configuration_plot(specimen, title + ": as tested", configuration);
+  write_force_chain_plot(specimen, title + ": force chains", chains);
+  return {configuration, chains};
 }
 
 void add_specimen_test_options(CLI::App& sub, waves::SpecimenBenderSettings& s) {

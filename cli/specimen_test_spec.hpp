@@ -7,7 +7,10 @@
 
 #include <CLI/CLI.hpp>
 
+#include <filesystem>
 #include <optional>
+#include <string>
+#include <vector>
 
 namespace benderlab::cli {
 
@@ -24,8 +27,10 @@ VirtualTestSpec specimen_test_spec(const std::string& title, const dem::System<2
                                    std::optional<double> permittivity = std::nullopt);
 
 // DIR/configuration.png of the specimen as tested (mechanical contacts as open circles,
-// electro-chemical interactions as crosses: the force-chain picture of thesis Figure 4.11).
-void write_tested_configuration(const dem::System<2>& specimen, const std::string& title, const std::string& dir);
+// electro-chemical interactions as crosses: thesis Figure 4.11a-d) and DIR/force_chains.png
+// (Figure 4.11e-f); returns their paths, for VirtualTestSpec::pictures.
+std::vector<std::filesystem::path> write_tested_configuration(const dem::System<2>& specimen, const std::string& title,
+                                                              const std::string& dir);
 
 // The options of SpecimenBenderSettings on a subcommand (defaults shown in --help).
 void add_specimen_test_options(CLI::App& sub, waves::SpecimenBenderSettings& settings);

@@ -157,6 +157,8 @@ int run_virtual_test(const VirtualTestSpec& given, const VirtualTestOutput& out)
   waves::write_shot_file(o.shot, h5);
   write_shot_plot({spec.title, &o.shot.trace, &top.processed, "input", "output", pick_marks(top)}, shot_png);
   write_arrival_plot(spec, o, arrivals_png);
+  std::vector<std::string> files{csv.string(), h5.string(), shot_png.string(), arrivals_png.string()};
+  for (const auto& picture : spec.pictures) files.push_back(picture.string());
 
   if (out.json) {
     json methods;
@@ -190,7 +192,7 @@ int run_virtual_test(const VirtualTestSpec& given, const VirtualTestOutput& out)
                                 {"received", finite_or_null(top.l_over_lambda_received)}}},
              {"flags", top.flags},
              {"notes", spec.notes},
-             {"files", {csv.string(), h5.string(), shot_png.string(), arrivals_png.string()}}};
+             {"files", files}};
     std::cout << doc.dump(2) << "\n";
     return 0;
   }
@@ -238,8 +240,7 @@ int run_virtual_test(const VirtualTestSpec& given, const VirtualTestOutput& out)
     for (const auto& fl : top.flags) flags += " " + fl;
     fmt::print("  flags:{}\n", flags);
   }
-  fmt::print("wrote {}\nwrote {}\nwrote {}\nwrote {}\n", csv.string(), h5.string(), shot_png.string(),
-             arrivals_png.string());
+  for (const auto& file : files) fmt::print("wrote {}\n", file);
   return 0;
 }
 

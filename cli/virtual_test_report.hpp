@@ -36,6 +36,9 @@ struct VirtualTestSpec {
   std::optional<double> dem_effective_density_factor;
   std::optional<double> thesis_effective_density_factor;
   std::vector<std::string> notes;       // conventions and choices, printed and in the JSON
+  // Pictures of the specimen written before the test (configuration, force chains), listed with
+  // the test's own files.
+  std::vector<std::filesystem::path> pictures;
   // When set, the test is run twice: a probe run as specified, then this sets the pulse from the
   // probe's median Vs at the top receiver (and may add notes) before the run that is reported.
   std::function<void(VirtualTestSpec& spec, double probe_vs_m_s)> retune;

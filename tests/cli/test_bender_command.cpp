@@ -8,11 +8,13 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace {
 
@@ -71,6 +73,12 @@ TEST_CASE("bender tests a compression hold point and reports every method", "[cl
   CHECK(std::filesystem::exists(scratch / "test" / "shot.csv"));
   CHECK(std::filesystem::exists(scratch / "test" / "configuration.png"));
   CHECK(std::filesystem::exists(scratch / "test" / "force_chains.png"));
+  // Every file written is listed, the pictures of the specimen too.
+  std::vector<std::string> listed;
+  for (const auto& f : doc.at("files")) listed.push_back(std::filesystem::path(f.get<std::string>()).filename().string());
+  for (const char* name : {"shot.csv", "shot.h5", "shot.png", "arrivals.png", "configuration.png", "force_chains.png"}) {
+    CHECK(std::count(listed.begin(), listed.end(), name) == 1);
+  }
   // Packing measures and the effective density (thesis eq. 4.11 at the specimen's stress).
   const auto& specimen = doc.at("specimen");
   const double loaded = specimen.at("force_carrying_rod_fraction").get<double>();
