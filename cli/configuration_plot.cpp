@@ -2,8 +2,6 @@
 
 #include "png_canvas.hpp"
 
-#include "force_carrying.hpp"
-
 #include "benderlab/dem/measurements.hpp"
 
 #include <plplot/plplot.h>
@@ -139,7 +137,7 @@ void write_force_chain_plot(const dem::System<2>& system, const std::string& tit
   const dem::Particles<2>& p = system.particles();
   const Frame f = frame_with_walls(system);
   const auto found = dem::interactions(system);
-  const std::vector<bool> carrying = force_carrying_spheres(system);
+  const std::vector<bool> carrying = dem::force_carrying_spheres(system);
   render_png(png, {1000, 1000}, set_colours, [&] {
     draw_axes(f, title);
     for (std::size_t i = 0; i < p.size(); ++i) {

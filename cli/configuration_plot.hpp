@@ -14,7 +14,7 @@ void write_configuration_plot(const dem::System<2>& system, const std::string& t
                               const std::filesystem::path& png);
 
 // The force chains in the style of the thesis' Figure 4.11e-f: spheres of the rods that carry
-// mechanical force (force_carrying.hpp) filled black, the others light, and the loaded
+// mechanical force (dem::force_carrying_spheres) filled black, the others light, and the loaded
 // electro-chemical interactions (pairs within the Coulombian range) as grey crosses.
 void write_force_chain_plot(const dem::System<2>& system, const std::string& title, const std::filesystem::path& png);
 

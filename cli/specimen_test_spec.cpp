@@ -1,7 +1,6 @@
 #include "specimen_test_spec.hpp"
 
 #include "configuration_plot.hpp"
-#include "force_carrying.hpp"
 #include "progress_bar.hpp"
 
 #include "benderlab/dem/measurements.hpp"
@@ -52,7 +51,7 @@ VirtualTestSpec specimen_test_spec(const std::string& title, const dem::System<2
   const dem::Coordination k = dem::coordination(specimen);
   const double top_pa = dem::wall_normal_stress(specimen, dem::index_of(dem::BoxWall::top), width, t);
   const double bottom_pa = dem::wall_normal_stress(specimen, dem::index_of(dem::BoxWall::bottom), width, t);
-  const double loaded = force_carrying_fraction(specimen);
+  const double loaded = static_cast<double>(k.force_carrying_rods) / static_cast<double>(k.rods);
   spec.specimen_measures = {{"vertical_stress_pa", 0.5 * (top_pa + bottom_pa)},
                             {"void_ratio", dem::void_ratio(specimen.particles(), dem::box_area_m2(specimen))},
                             {"rods", static_cast<double>(k.rods)},

@@ -22,9 +22,9 @@ template <int D> std::vector<std::int64_t> rod_numbers(const Particles<D>& p, st
   return number;
 }
 
-std::size_t count_distinct(std::vector<std::pair<std::int64_t, std::int64_t>>& pairs) {
-  std::sort(pairs.begin(), pairs.end());
-  return static_cast<std::size_t>(std::unique(pairs.begin(), pairs.end()) - pairs.begin());
+template <class T> std::size_t count_distinct(std::vector<T>& values) {
+  std::sort(values.begin(), values.end());
+  return static_cast<std::size_t>(std::unique(values.begin(), values.end()) - values.begin());
 }
 
 } // namespace
@@ -58,6 +58,7 @@ template <int D> Coordination coordination(const System<D>& system) {
   const std::vector<std::int64_t> rod = rod_numbers(p, c.rods);
   std::vector<std::pair<std::int64_t, std::int64_t>> touching_rods;
   std::vector<std::pair<std::int64_t, std::int64_t>> interacting_rods; // mechanically or at long range
+  std::vector<std::int64_t> loaded_rods;
   for (const Interaction<D>& x : interactions(system)) {
     const std::pair<std::int64_t, std::int64_t> rod_pair{std::min(rod[x.first], rod[x.second]),
                                                          std::max(rod[x.first], rod[x.second])};
@@ -66,21 +67,43 @@ template <int D> Coordination coordination(const System<D>& system) {
       ++c.mechanical_contacts;
       c.edge_to_face_contacts += x.edge_to_face ? 1 : 0;
       touching_rods.push_back(rod_pair);
+      loaded_rods.push_back(rod_pair.first);
+      loaded_rods.push_back(rod_pair.second);
     } else {
       ++c.long_range_interactions;
       c.edge_to_face_interactions += x.edge_to_face ? 1 : 0;
     }
   }
   c.rod_mechanical_contacts = count_distinct(touching_rods);
+  c.force_carrying_rods = count_distinct(loaded_rods);
   c.rod_long_range_interactions = count_distinct(interacting_rods) - c.rod_mechanical_contacts;
   c.mechanical_per_rod = 2.0 * static_cast<double>(c.rod_mechanical_contacts) / static_cast<double>(c.rods);
   c.long_range_per_rod = 2.0 * static_cast<double>(c.rod_long_range_interactions) / static_cast<double>(c.rods);
   return c;
 }
 
+template <int D> std::vector<bool> force_carrying_spheres(const System<D>& system) {
+  const Particles<D>& p = system.particles();
+  std::size_t rods = 0;
+  const std::vector<std::int64_t> rod = rod_numbers(p, rods);
+  std::int64_t highest = -1; // rod numbers run from 0 to it, with gaps where rods were numbered so
+  for (const std::int64_t r : rod) highest = std::max(highest, r);
+  std::vector<bool> rod_loaded(static_cast<std::size_t>(highest + 1));
+  for (const Interaction<D>& x : interactions(system)) {
+    if (x.kind != InteractionKind::mechanical) continue;
+    rod_loaded[static_cast<std::size_t>(rod[x.first])] = true;
+    rod_loaded[static_cast<std::size_t>(rod[x.second])] = true;
+  }
+  std::vector<bool> loaded(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i) loaded[i] = rod_loaded[static_cast<std::size_t>(rod[i])];
+  return loaded;
+}
+
 template std::vector<Interaction<2>> interactions(const System<2>&);
 template std::vector<Interaction<3>> interactions(const System<3>&);
 template Coordination coordination(const System<2>&);
 template Coordination coordination(const System<3>&);
+template std::vector<bool> force_carrying_spheres(const System<2>&);
+template std::vector<bool> force_carrying_spheres(const System<3>&);
 
 } // namespace benderlab::dem

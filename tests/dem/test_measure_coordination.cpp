@@ -4,6 +4,9 @@
 #include "benderlab/dem/measurements.hpp"
 #include "benderlab/dem/rods.hpp"
 
+#include <algorithm>
+#include <vector>
+
 using namespace benderlab::dem;
 
 namespace {
@@ -44,6 +47,10 @@ TEST_CASE("a pH 4 rod standing on the face of another makes one edge-to-face con
   CHECK(c.rod_long_range_interactions == 0);
   CHECK(c.mechanical_per_rod == 1.0);
   CHECK(c.long_range_per_rod == 0.0);
+  CHECK(c.force_carrying_rods == 2);
+  // Both rods carry force, through their one contact: all their spheres are loaded.
+  const std::vector<bool> loaded = force_carrying_spheres(system);
+  CHECK(std::count(loaded.begin(), loaded.end(), true) == 38);
 }
 
 TEST_CASE("parallel rods within the Coulomb range but apart interact at long range only",
@@ -62,6 +69,10 @@ TEST_CASE("parallel rods within the Coulomb range but apart interact at long ran
   CHECK(c.rod_mechanical_contacts == 0);
   CHECK(c.rod_long_range_interactions == 1);
   CHECK(c.long_range_per_rod == 1.0);
+  // Held at long range only: neither rod carries mechanical force.
+  CHECK(c.force_carrying_rods == 0);
+  const std::vector<bool> loaded = force_carrying_spheres(System<2>(two_rods(a, b), {}));
+  CHECK(std::count(loaded.begin(), loaded.end(), true) == 0);
 
   // Uncharged rods feel nothing at a distance.
   a.charges = RodCharges::none;
@@ -86,6 +97,9 @@ TEST_CASE("spheres without a rod count as rods of one", "[dem][measurements][coo
   CHECK(c.mechanical_contacts == 1);
   CHECK(c.rod_mechanical_contacts == 1);
   CHECK(c.mechanical_per_rod == Approx(2.0 / 3.0).epsilon(1e-15));
+  CHECK(c.force_carrying_rods == 2);
+  // The two touching spheres carry force, the one far away does not.
+  CHECK(force_carrying_spheres(System<3>(s, {})) == std::vector<bool>{true, true, false});
 }
 
 TEST_CASE("interactions are placed in the middle of the overlap or of the gap", "[dem][measurements][coordination]") {

@@ -50,11 +50,16 @@ struct Coordination {
   std::size_t edge_to_face_contacts = 0;       // mechanical contacts between a +1 and a -1 sphere
   std::size_t edge_to_face_interactions = 0;   // long-range interactions between a +1 and a -1 sphere
   std::size_t rods = 0;                        // rods, counting spheres without rod as rods of one
+  std::size_t force_carrying_rods = 0;         // rods with a mechanical contact with another rod
   double mechanical_per_rod = 0.0;             // 2 x rod_mechanical_contacts / rods
   double long_range_per_rod = 0.0;             // 2 x rod_long_range_interactions / rods
 };
 // Long-range interactions count only when the run has the Coulombian term (kCoul > 0, delta* > 0).
 template <int D> Coordination coordination(const System<D>& system);
+
+// Per sphere: true when its rod (or the sphere itself, without a rod) has a mechanical contact with
+// another rod: the "loaded" particles that carry the force chains of thesis Figure 4.11e-f.
+template <int D> std::vector<bool> force_carrying_spheres(const System<D>& system);
 
 // Particle-in-volume average stress (Pa), COMPRESSION POSITIVE:
 //   sigma_ab = (1/V) sum_c l_a f_b,
