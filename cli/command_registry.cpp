@@ -10,6 +10,7 @@ Command inspect_command();
 Command unsat_command();
 Command dem_command();
 Command compress_command();
+Command cell_command();
 Command bender_command();
 Command wave_error_command();
 
@@ -22,6 +23,7 @@ const std::vector<Command>& all_commands() {
       unsat_command(),
       dem_command(),
       compress_command(),
+      cell_command(),
       bender_command(),
       wave_error_command(),
   };

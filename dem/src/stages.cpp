@@ -4,6 +4,7 @@
 #include "benderlab/dem/specimen.hpp"
 
 #include "number_text.hpp"
+#include "stage_helpers.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -52,33 +53,6 @@ void set_wall_speeds(System<2>& system, double top_m_s, double right_m_s) {
   system.wall(index_of(BoxWall::right)).motion.velocity_m_s = right_m_s;
 }
 
-void require_positive_count(std::uint64_t value, const char* stage, const char* name) {
-  if (value == 0) throw std::invalid_argument(std::string(stage) + ": " + name + " must be at least 1");
-}
-
-void require_finite(double value, const char* stage, const char* name, const char* unit, bool positive) {
-  const bool ok = std::isfinite(value) && (positive ? value > 0.0 : value >= 0.0);
-  if (!ok) {
-    throw std::invalid_argument(std::string(stage) + ": " + name + " = " + number_text(value) + " " + unit +
-                                (positive ? " must be finite and > 0" : " must be finite and >= 0"));
-  }
-}
-
-// Passes a never-decreasing fraction in [0, 1] to the callback, when there is one.
-class ProgressMeter {
-public:
-  explicit ProgressMeter(const StageProgress& callback) : callback_(callback) {}
-  void report(double fraction) {
-    if (!callback_) return;
-    if (std::isfinite(fraction)) best_ = std::max(best_, std::clamp(fraction, 0.0, 1.0));
-    callback_(best_);
-  }
-
-private:
-  const StageProgress& callback_;
-  double best_ = 0.0;
-};
-
 [[noreturn]] void throw_at_cap(const System<2>& system, const char* stage, std::uint64_t steps,
                                const std::string& state) {
   std::ostringstream msg;
@@ -116,11 +90,6 @@ void add_affine_velocity(System<2>& system, double sign) {
     const Vec<2> at = p.rod[i] == no_rod ? p.position[i] : Vec<2>(rods[p.rod[i]].moment / rods[p.rod[i]].mass);
     p.velocity[i] += sign * affine(at);
   }
-}
-
-// Springs only: the Coulombian potential is negative under attraction (see stages.hpp).
-double stored_spring_energy_j(const Energies& e) {
-  return e.normal_elastic_j + e.tangential_elastic_j + e.rolling_elastic_j + e.bond_j;
 }
 
 } // namespace
@@ -180,31 +149,11 @@ StageReport compress_isotropically(System<2>& system, const IsotropicCompression
 StageReport relax(System<2>& system, const RelaxationSettings& settings, const StageProgress& progress) {
   const char* stage = "relaxation";
   require_specimen_box(system);
-  require_finite(settings.kinetic_to_elastic, stage, "kinetic to elastic energy ratio", "", true);
-  require_positive_count(settings.check_interval_steps, stage, "check interval");
-  require_positive_count(settings.max_steps, stage, "max steps");
-  system.set_background_damping(settings.background_damping_kg_s);
+  check_relaxation_settings(settings);
   set_wall_speeds(system, 0.0, 0.0);
-
-  ProgressMeter meter(progress);
-  const auto ratio_now = [&] {
-    const Energies e = system.energies();
-    return e.kinetic_j() / stored_spring_energy_j(e);
-  };
-  const double start = std::log(ratio_now());
-  const double goal = std::log(settings.kinetic_to_elastic);
-  std::ostringstream state;
-  for (std::uint64_t steps = 0; steps < settings.max_steps;) {
-    const std::uint64_t chunk = std::min(settings.check_interval_steps, settings.max_steps - steps);
-    system.run(chunk);
-    steps += chunk;
-    const double ratio = ratio_now();
-    state.str("");
-    state << "kinetic / spring energy " << ratio << ", target below " << settings.kinetic_to_elastic;
-    if (ratio < settings.kinetic_to_elastic) return report_of(system, steps, StageStop::relaxed, state.str());
-    meter.report((start - std::log(ratio)) / (start - goal));
-  }
-  throw_at_cap(system, stage, settings.max_steps, state.str());
+  const RelaxationOutcome outcome = run_relaxation(system, settings, progress, RelaxedMotion::translation_and_spin);
+  if (outcome.relaxed) return report_of(system, outcome.steps, StageStop::relaxed, outcome.state);
+  throw_at_cap(system, stage, settings.max_steps, outcome.state);
 }
 
 namespace {

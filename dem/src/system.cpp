@@ -167,6 +167,7 @@ template <int D> void System<D>::rebuild_neighbours() {
   reference_wall_offset_.clear();
   for (const auto& wall : state_.walls) reference_wall_offset_.push_back(wall.offset_m);
   largest_drift_sq_ = 0.0;
+  affine_stretch_m_ = 0.0;
   ++rebuilds_;
 }
 
@@ -335,7 +336,11 @@ template <int D> void System<D>::step() {
   }
   state_.time_s += dt;
   ++state_.step;
-  if (std::sqrt(largest_drift_sq_) + wall_shift >= 0.5 * search_.skin_m) rebuild_neighbours();
+  // A pair's separation changes by at most twice the largest drift plus the affine stretch; the
+  // list holds while that stays below the skin.
+  if (std::sqrt(largest_drift_sq_) + wall_shift + 0.5 * affine_stretch_m_ >= 0.5 * search_.skin_m) {
+    rebuild_neighbours();
+  }
   compute_forces();
   kick();
 }

@@ -7,15 +7,6 @@
 namespace benderlab::experiments {
 namespace {
 
-std::uint64_t optional_count(StrictTable& t, std::string_view key, std::uint64_t fallback) {
-  const auto v = t.optional_integer(key);
-  return v ? positive_count(t, key, *v) : fallback;
-}
-
-double positive_or(StrictTable& t, std::string_view key, double fallback) {
-  return t.has(key) ? positive(t, key) : fallback;
-}
-
 dem::GasSettings read_specimen(StrictTable& t) {
   t.take_only({"rods", "sphere_count", "radius_m", "density_kg_m3", "charges", "void_ratio", "seed", "gap_m",
                "height_to_width"});
@@ -26,10 +17,7 @@ dem::GasSettings read_specimen(StrictTable& t) {
   g.density_kg_m3 = positive_or(t, "density_kg_m3", g.density_kg_m3);
   g.charges = read_rod_charges(t, g.charges);
   g.void_ratio = positive_or(t, "void_ratio", g.void_ratio);
-  if (const auto seed = t.optional_integer("seed")) {
-    if (*seed < 0) t.fail("seed", "must be an integer >= 0, found " + std::to_string(*seed));
-    g.seed = static_cast<std::uint64_t>(*seed);
-  }
+  g.seed = optional_seed(t, "seed", g.seed);
   g.gap_m = non_negative_or(t, "gap_m", g.gap_m);
   g.height_to_width = positive_or(t, "height_to_width", g.height_to_width);
   return g;
@@ -41,15 +29,6 @@ dem::IsotropicCompressionSettings read_isotropic(StrictTable& t) {
   s.wall_speed_m_s = positive_or(t, "wall_speed_m_s", s.wall_speed_m_s);
   s.interactions_per_rod = positive_or(t, "interactions_per_rod", s.interactions_per_rod);
   s.background_damping_kg_s = non_negative_or(t, "background_damping_kg_s", s.background_damping_kg_s);
-  s.max_steps = optional_count(t, "max_steps", s.max_steps);
-  return s;
-}
-
-dem::RelaxationSettings read_relaxation(StrictTable& t) {
-  t.take_only({"background_damping_kg_s", "kinetic_to_elastic", "max_steps"});
-  dem::RelaxationSettings s;
-  s.background_damping_kg_s = non_negative_or(t, "background_damping_kg_s", s.background_damping_kg_s);
-  s.kinetic_to_elastic = positive_or(t, "kinetic_to_elastic", s.kinetic_to_elastic);
   s.max_steps = optional_count(t, "max_steps", s.max_steps);
   return s;
 }

@@ -63,4 +63,13 @@ void read_system_settings(StrictTable& t, dem::SystemSettings& settings) {
   if (t.has("skin_m")) settings.skin_m = positive(t, "skin_m");
 }
 
+dem::RelaxationSettings read_relaxation(StrictTable& t) {
+  t.take_only({"background_damping_kg_s", "kinetic_to_elastic", "max_steps"});
+  dem::RelaxationSettings s;
+  s.background_damping_kg_s = non_negative_or(t, "background_damping_kg_s", s.background_damping_kg_s);
+  s.kinetic_to_elastic = positive_or(t, "kinetic_to_elastic", s.kinetic_to_elastic);
+  s.max_steps = optional_count(t, "max_steps", s.max_steps);
+  return s;
+}
+
 } // namespace benderlab::experiments

@@ -6,6 +6,7 @@
 
 #include "benderlab/dem/interaction_parameters.hpp"
 #include "benderlab/dem/rods.hpp"
+#include "benderlab/dem/stages.hpp"
 #include "benderlab/dem/system.hpp"
 
 namespace benderlab::experiments {
@@ -21,5 +22,9 @@ dem::RodCharges read_rod_charges(StrictTable& t, dem::RodCharges fallback);
 // The keys time_step_s, time_step_fraction, threads and skin_m of `t` (declared by the caller)
 // into `settings`, keeping its values for the keys left out.
 void read_system_settings(StrictTable& t, dem::SystemSettings& settings);
+
+// The [relaxation] table of the compression and cell scenes: background_damping_kg_s,
+// kinetic_to_elastic and max_steps, the rest at dem::RelaxationSettings' defaults.
+dem::RelaxationSettings read_relaxation(StrictTable& t);
 
 } // namespace benderlab::experiments

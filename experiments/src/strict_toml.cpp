@@ -233,6 +233,21 @@ std::uint64_t positive_count(StrictTable& t, std::string_view key, std::int64_t 
   return static_cast<std::uint64_t>(value);
 }
 
+double positive_or(StrictTable& t, std::string_view key, double fallback) {
+  return t.has(key) ? positive(t, key) : fallback;
+}
+
+std::uint64_t optional_count(StrictTable& t, std::string_view key, std::uint64_t fallback) {
+  const auto v = t.optional_integer(key);
+  return v ? positive_count(t, key, *v) : fallback;
+}
+
+std::uint64_t optional_seed(StrictTable& t, std::string_view key, std::uint64_t fallback) {
+  const auto v = t.optional_integer(key);
+  if (v && *v < 0) t.fail(key, "must be an integer >= 0, found " + std::to_string(*v));
+  return v ? static_cast<std::uint64_t>(*v) : fallback;
+}
+
 StrictTable required_table(StrictTable& parent, std::string_view key) {
   auto t = parent.optional_table(key);
   if (!t) parent.fail(key, "table [" + std::string(key) + "] missing (required)");

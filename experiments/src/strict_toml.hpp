@@ -81,6 +81,9 @@ std::string number_text(double value); // as the messages print it
 double positive(StrictTable& t, std::string_view key);
 double non_negative_or(StrictTable& t, std::string_view key, double fallback);
 std::uint64_t positive_count(StrictTable& t, std::string_view key, std::int64_t value);
+double positive_or(StrictTable& t, std::string_view key, double fallback);
+std::uint64_t optional_count(StrictTable& t, std::string_view key, std::uint64_t fallback);
+std::uint64_t optional_seed(StrictTable& t, std::string_view key, std::uint64_t fallback); // an integer >= 0
 StrictTable required_table(StrictTable& parent, std::string_view key);
 
 } // namespace benderlab::experiments

@@ -1,5 +1,6 @@
 #pragma once
 // Runs the built benderlab program through the shell and captures what a user would see.
+#include <filesystem>
 #include <string>
 
 struct CliResult {
@@ -10,3 +11,6 @@ struct CliResult {
 
 // `arguments` are appended to the program path as written (shell syntax).
 CliResult run_cli(const std::string& arguments);
+
+// A path as one shell word.
+inline std::string in_quotes(const std::filesystem::path& p) { return "'" + p.string() + "'"; }

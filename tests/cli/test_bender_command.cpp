@@ -18,8 +18,6 @@
 
 namespace {
 
-std::string in_quotes(const std::filesystem::path& p) { return "'" + p.string() + "'"; }
-
 std::string exact(double v) {
   std::ostringstream s;
   s.precision(17);

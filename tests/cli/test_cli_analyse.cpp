@@ -26,7 +26,6 @@ void write_shot(const std::filesystem::path& file, double travel_time_s = 0.5e-3
   benderlab::signal::io::write_trace_csv(benderlab::signal::synthetic_shot(o), file);
 }
 
-std::string quoted(const std::filesystem::path& p) { return "'" + p.string() + "'"; }
 
 } // namespace
 
@@ -36,7 +35,7 @@ TEST_CASE("inspect --json shows what the reader understood", "[cli]") {
     std::ofstream f(dir / "scope.csv");
     f << "time (s),CH1 (V),CH2 (mV)\n-0.001,0.5,12\n-0.0009,0.25,13\n-0.0008,-0.125,14\n";
   }
-  const CliResult r = run_cli("inspect --json " + quoted(dir / "scope.csv"));
+  const CliResult r = run_cli("inspect --json " + in_quotes(dir / "scope.csv"));
   REQUIRE(r.exit_code == 0);
   const auto j = nlohmann::json::parse(r.out);
   CHECK(j["n"] == 3);
@@ -54,8 +53,8 @@ TEST_CASE("analyse reports every file and goes on past a bad one", "[cli]") {
   write_shot(dir / "shot1.csv", 0.5e-3);
   write_shot(dir / "shot2.csv", 0.4e-3);
   { std::ofstream(dir / "shot3.csv") << "time,a,b\n0,1,2\n0.001,x,3\n"; }
-  const CliResult r = run_cli("analyse " + quoted(dir.path()) + " --length 0.1 --density 1800 --json --table " +
-                              quoted(dir / "summary.csv") + " --plots " + quoted(dir / "plots"));
+  const CliResult r = run_cli("analyse " + in_quotes(dir.path()) + " --length 0.1 --density 1800 --json --table " +
+                              in_quotes(dir / "summary.csv") + " --plots " + in_quotes(dir / "plots"));
   CHECK(r.exit_code == 1); // some files failed
   const auto j = nlohmann::json::parse(r.out);
   REQUIRE(j["files"].size() == 2);
@@ -82,7 +81,7 @@ TEST_CASE("analyse reports every file and goes on past a bad one", "[cli]") {
 TEST_CASE("analyse reports a missing path and analyses the others", "[cli]") {
   ScratchFolder dir("missing");
   write_shot(dir / "good.csv");
-  const CliResult r = run_cli("analyse /no/such/file.csv " + quoted(dir / "good.csv") + " --length 0.1 --density 1800 --json");
+  const CliResult r = run_cli("analyse /no/such/file.csv " + in_quotes(dir / "good.csv") + " --length 0.1 --density 1800 --json");
   CHECK(r.exit_code == 1);
   const auto j = nlohmann::json::parse(r.out);
   CHECK(j["files"].size() == 1);
@@ -94,8 +93,8 @@ TEST_CASE("plots of same-named files in two folders do not overwrite each other"
   ScratchFolder dir("plotnames");
   std::filesystem::create_directories(dir / "a"), std::filesystem::create_directories(dir / "b");
   write_shot(dir / "a" / "scope.csv"), write_shot(dir / "b" / "scope.csv");
-  const CliResult r = run_cli("analyse " + quoted(dir / "a") + " " + quoted(dir / "b") +
-                              " --length 0.1 --density 1800 --plots " + quoted(dir / "plots"));
+  const CliResult r = run_cli("analyse " + in_quotes(dir / "a") + " " + in_quotes(dir / "b") +
+                              " --length 0.1 --density 1800 --plots " + in_quotes(dir / "plots"));
   CHECK(r.exit_code == 0);
   CHECK(std::filesystem::exists(dir / "plots" / "scope.png"));
   CHECK(std::filesystem::exists(dir / "plots" / "scope_2.png"));
@@ -106,7 +105,7 @@ TEST_CASE("settings that cannot hold for any file are usage errors", "[cli]") {
   write_shot(dir / "s.csv");
   for (const char* extra : {"--window 0.002,0.001", "--bandpass 3000,1000", "--length -1", "--no-filter --causal"}) {
     INFO(extra);
-    const CliResult r = run_cli("analyse " + quoted(dir / "s.csv") + " --length 0.1 --density 1800 " + extra);
+    const CliResult r = run_cli("analyse " + in_quotes(dir / "s.csv") + " --length 0.1 --density 1800 " + extra);
     CHECK(r.exit_code == 2);
     CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
   }
@@ -117,7 +116,7 @@ TEST_CASE("steps follow natural file order within a folder", "[cli]") {
   // s2 and s10 sort apart by characters, together by number: steps {s1, s2} and {s10, s11}.
   write_shot(dir / "s1.csv", 0.5e-3), write_shot(dir / "s2.csv", 0.5e-3);
   write_shot(dir / "s10.csv", 0.4e-3), write_shot(dir / "s11.csv", 0.4e-3);
-  const CliResult r = run_cli("analyse " + quoted(dir.path()) + " --length 0.1 --density 1800 --shots-per-step 2 --json");
+  const CliResult r = run_cli("analyse " + in_quotes(dir.path()) + " --length 0.1 --density 1800 --shots-per-step 2 --json");
   REQUIRE(r.exit_code == 0);
   const auto steps = nlohmann::json::parse(r.out)["steps"];
   REQUIRE(steps.size() == 2);
@@ -128,7 +127,7 @@ TEST_CASE("steps follow natural file order within a folder", "[cli]") {
 TEST_CASE("analyse of a folder of many files shows progress on stderr", "[cli]") {
   ScratchFolder dir("progress");
   for (int i = 0; i < 12; ++i) write_shot(dir / ("s" + std::to_string(10 + i) + ".csv"));
-  const CliResult r = run_cli("analyse " + quoted(dir.path()) + " --length 0.1 --density 1800 --json");
+  const CliResult r = run_cli("analyse " + in_quotes(dir.path()) + " --length 0.1 --density 1800 --json");
   CHECK(r.exit_code == 0);
   CHECK(r.err.find("analysing: 12/12") != std::string::npos);
   CHECK(nlohmann::json::parse(r.out)["files"].size() == 12);
@@ -138,7 +137,7 @@ TEST_CASE("analyse groups repeated shots into steps with their spread", "[cli]")
   ScratchFolder dir("steps");
   write_shot(dir / "a1.csv", 0.5e-3), write_shot(dir / "a2.csv", 0.5e-3), write_shot(dir / "a3.csv", 0.5e-3);
   const CliResult r =
-      run_cli("analyse " + quoted(dir.path()) + " --length 0.1 --density 1800 --shots-per-step 3 --stack --json");
+      run_cli("analyse " + in_quotes(dir.path()) + " --length 0.1 --density 1800 --shots-per-step 3 --stack --json");
   REQUIRE(r.exit_code == 0);
   const auto j = nlohmann::json::parse(r.out);
   REQUIRE(j["steps"].size() == 1);
@@ -150,7 +149,7 @@ TEST_CASE("analyse groups repeated shots into steps with their spread", "[cli]")
 TEST_CASE("analyse without its required numbers is a usage error", "[cli]") {
   ScratchFolder dir("usage");
   write_shot(dir / "s.csv");
-  const CliResult r = run_cli("analyse " + quoted(dir / "s.csv") + " --density 1800");
+  const CliResult r = run_cli("analyse " + in_quotes(dir / "s.csv") + " --density 1800");
   CHECK(r.exit_code == 2);
   CHECK(r.err.find("--length") != std::string::npos);
 }
@@ -158,13 +157,13 @@ TEST_CASE("analyse without its required numbers is a usage error", "[cli]") {
 TEST_CASE("filter writes the processed trace that inspect reads back", "[cli]") {
   ScratchFolder dir("filter");
   write_shot(dir / "raw.csv");
-  const CliResult r = run_cli("filter " + quoted(dir / "raw.csv") + " --lowpass 20000 --order 2 --causal --json --out " +
-                              quoted(dir / "done.csv"));
+  const CliResult r = run_cli("filter " + in_quotes(dir / "raw.csv") + " --lowpass 20000 --order 2 --causal --json --out " +
+                              in_quotes(dir / "done.csv"));
   REQUIRE(r.exit_code == 0);
   const auto j = nlohmann::json::parse(r.out);
   CHECK(j["samples"] == 3000);
   CHECK(j["notes"].dump().find("delays") != std::string::npos); // a causal filter says it delays
-  const auto back = nlohmann::json::parse(run_cli("inspect --json " + quoted(dir / "done.csv")).out);
+  const auto back = nlohmann::json::parse(run_cli("inspect --json " + in_quotes(dir / "done.csv")).out);
   CHECK(back["n"] == 3000);
 }
 

@@ -2,6 +2,7 @@
 // snapshots, summary), and a bad scene file.
 #include <catch2/catch.hpp>
 
+#include "csv_table.hpp"
 #include "run_cli.hpp"
 #include "scratch_folder.hpp"
 
@@ -19,41 +20,12 @@ namespace {
 
 const std::string reduced_scene = std::string(BENDERLAB_SOURCE_DIR) + "/experiments/compression/reduced_water_ph4.toml";
 
-std::string in_quotes(const std::filesystem::path& p) { return "'" + p.string() + "'"; }
-
-std::vector<std::string> cells(const std::string& line) {
-  std::vector<std::string> out;
-  std::stringstream s(line);
-  for (std::string cell; std::getline(s, cell, ',');) out.push_back(cell);
-  return out;
-}
-
-struct Curve {
-  std::vector<std::string> header;
-  std::vector<std::string> stage;
-  std::map<std::string, std::vector<double>> column; // every column but the stage
-};
-
-Curve read_curve(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  Curve curve;
-  std::string line;
-  std::getline(in, line);
-  curve.header = cells(line);
-  while (std::getline(in, line)) {
-    const auto row = cells(line);
-    REQUIRE(row.size() == curve.header.size());
-    curve.stage.push_back(row[0]);
-    for (std::size_t k = 1; k < row.size(); ++k) curve.column[curve.header[k]].push_back(std::stod(row[k]));
-  }
-  return curve;
-}
-
 // Void ratio at the last row of `stage`.
-double last_void_ratio(const Curve& curve, const std::string& stage) {
-  const auto at = std::find(curve.stage.rbegin(), curve.stage.rend(), stage);
-  REQUIRE(at != curve.stage.rend());
-  return curve.column.at("void_ratio")[static_cast<std::size_t>(curve.stage.rend() - at) - 1];
+double last_void_ratio(const CsvTable& curve, const std::string& stage) {
+  const std::vector<std::string>& stages = curve.cells.at("stage");
+  const auto at = std::find(stages.rbegin(), stages.rend(), stage);
+  REQUIRE(at != stages.rend());
+  return curve.numbers("void_ratio")[static_cast<std::size_t>(stages.rend() - at) - 1];
 }
 
 } // namespace
@@ -65,7 +37,7 @@ TEST_CASE("compress runs a reduced scene into a curve pictures and snapshots", "
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
 
-  const Curve curve = read_curve(out / "curve.csv");
+  const CsvTable curve = read_csv_table(out / "curve.csv");
   for (const char* column : {"stage", "step", "time_s", "void_ratio", "top_stress_pa", "bottom_stress_pa",
                              "vertical_stress_pa", "horizontal_stress_pa", "average_stress_zz_pa",
                              "average_stress_xx_pa", "mechanical_contacts_per_rod", "long_range_interactions_per_rod",

@@ -21,8 +21,6 @@ namespace fs = std::filesystem;
 
 const std::string reduced_scene = std::string(BENDERLAB_SOURCE_DIR) + "/experiments/compression/reduced_water_ph4.toml";
 
-std::string in_quotes(const fs::path& p) { return "'" + p.string() + "'"; }
-
 std::string text_of(const fs::path& file) {
   std::ifstream in(file, std::ios::binary);
   std::ostringstream s;

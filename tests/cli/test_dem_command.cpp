@@ -2,6 +2,7 @@
 // analytic approach of two charged spheres, and the handling of bad scene files.
 #include <catch2/catch.hpp>
 
+#include "csv_table.hpp"
 #include "run_cli.hpp"
 #include "scratch_folder.hpp"
 
@@ -25,38 +26,11 @@ const std::string appendix_b = std::string(BENDERLAB_SOURCE_DIR) + "/experiments
 constexpr double reduced_mass_kg = 0.5, closing_speed_m_s = 10.0, gap_m = 2.5;
 constexpr double coulomb_stiffness_n_m = 10.0, range_m = 1.0;
 
-struct Csv {
-  std::vector<std::string> header;
-  std::map<std::string, std::vector<double>> column;
-};
-
-std::vector<std::string> cells(const std::string& line) {
-  std::vector<std::string> out;
-  std::stringstream s(line);
-  for (std::string cell; std::getline(s, cell, ',');) out.push_back(cell);
-  return out;
-}
-
-Csv read_csv(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  Csv csv;
-  std::string line;
-  std::getline(in, line);
-  csv.header = cells(line);
-  while (std::getline(in, line)) {
-    const auto row = cells(line);
-    for (std::size_t k = 0; k < row.size() && k < csv.header.size(); ++k) {
-      csv.column[csv.header[k]].push_back(std::stod(row[k]));
-    }
-  }
-  return csv;
-}
-
 // Time of the first sample in contact (overlap > 0).
-double first_contact_s(const Csv& csv) {
-  const auto& overlap = csv.column.at("overlap_m");
+double first_contact_s(const CsvTable& csv) {
+  const auto& overlap = csv.numbers("overlap_m");
   for (std::size_t k = 0; k < overlap.size(); ++k) {
-    if (overlap[k] > 0.0) return csv.column.at("time_s")[k];
+    if (overlap[k] > 0.0) return csv.numbers("time_s")[k];
   }
   return -1.0;
 }
@@ -68,8 +42,6 @@ double analytic_contact_s(bool repulsive) {
   const double reach = range_m * omega / closing_speed_m_s;
   return (gap_m - range_m) / closing_speed_m_s + (repulsive ? std::asin(reach) : std::asinh(reach)) / omega;
 }
-
-std::string in_quotes(const std::filesystem::path& p) { return "'" + p.string() + "'"; }
 
 } // namespace
 
@@ -86,9 +58,9 @@ TEST_CASE("dem runs Appendix B scenes into CSV files and overlay plots", "[cli][
   for (const char* png : {"force_overlap.png", "force_overlap_gap.png", "elastic_energy.png"}) {
     CHECK(std::filesystem::exists(out / png));
   }
-  const Csv none = read_csv(out / "no_charge.csv");
-  const Csv repulsion = read_csv(out / "repulsion_k10.csv");
-  const Csv attraction = read_csv(out / "attraction_k10.csv");
+  const CsvTable none = read_csv_table(out / "no_charge.csv");
+  const CsvTable repulsion = read_csv_table(out / "repulsion_k10.csv");
+  const CsvTable attraction = read_csv_table(out / "attraction_k10.csv");
   for (const char* column :
        {"time_s", "kinetic_j", "elastic_j", "normal_elastic_j", "coulomb_j", "total_j", "overlap_m", "normal_force_n"}) {
     INFO(column);
@@ -101,7 +73,7 @@ TEST_CASE("dem runs Appendix B scenes into CSV files and overlay plots", "[cli][
   // At the most negative recorded overlap inside the range the force is the ramp kCoul (delta + range).
   for (const auto* csv : {&repulsion, &attraction}) {
     const double sign = csv == &repulsion ? 1.0 : -1.0;
-    const auto& overlap = csv->column.at("overlap_m");
+    const auto& overlap = csv->numbers("overlap_m");
     std::size_t deepest = overlap.size();
     for (std::size_t k = 0; k < overlap.size(); ++k) {
       if (overlap[k] > -range_m && (deepest == overlap.size() || overlap[k] < overlap[deepest])) deepest = k;
@@ -109,7 +81,7 @@ TEST_CASE("dem runs Appendix B scenes into CSV files and overlay plots", "[cli][
     REQUIRE(deepest < overlap.size());
     CHECK(overlap[deepest] < -0.99 * range_m); // a sample near the edge of the range, not in contact
     const double expected = sign * coulomb_stiffness_n_m * (overlap[deepest] + range_m);
-    CHECK(csv->column.at("normal_force_n")[deepest] == Approx(expected).epsilon(1e-6));
+    CHECK(csv->numbers("normal_force_n")[deepest] == Approx(expected).epsilon(1e-6));
   }
 
   const auto j = nlohmann::json::parse(r.out);
@@ -163,8 +135,8 @@ TEST_CASE("dem draws the last state of a pseudo-2-D rod scene", "[cli][dem]") {
   const std::filesystem::path png = scratch / "edge_to_face_ph4_configuration.png";
   CHECK(std::find(doc["plots"].begin(), doc["plots"].end(), png.string()) != doc["plots"].end());
   CHECK(std::filesystem::file_size(png) > 10000);
-  const Csv csv = read_csv(scratch / "edge_to_face_ph4.csv");
+  const CsvTable csv = read_csv_table(scratch / "edge_to_face_ph4.csv");
   // Attraction turns into contact: elastic energy falls below zero (Coulombian potential) first.
-  CHECK(csv.column.at("coulomb_j").back() < 0.0);
-  CHECK(csv.column.at("normal_elastic_j").back() > 0.0);
+  CHECK(csv.numbers("coulomb_j").back() < 0.0);
+  CHECK(csv.numbers("normal_elastic_j").back() > 0.0);
 }

@@ -45,7 +45,7 @@ namespace benderlab::dem {
 // isotropic compression with affine_velocity_given set).
 using StageProgress = std::function<void(double fraction_done)>;
 
-enum class StageStop { fluid_solid_transition, relaxed, target_stress_reached, top_wall_free, step_cap };
+enum class StageStop { fluid_solid_transition, relaxed, target_stress_reached, strain_reached, top_wall_free, step_cap };
 
 struct StageReport {
   std::uint64_t steps = 0;          // time steps this stage ran

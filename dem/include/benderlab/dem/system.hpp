@@ -93,6 +93,17 @@ public:
   // unstable.
   void set_background_damping(double kg_s);
 
+  // A homogeneous strain increment of the periodic box (docs/periodic-cell.md): each axis a is
+  // stretched by strain[a] (dL / L; negative compresses) about the box centre, and every rod, or
+  // lone sphere, is moved rigidly with the affine displacement at its centre of mass, so bonds are
+  // not stretched. Velocities are left as they are: they stay the motion relative to the affine
+  // field, and the contact forces see the deformation through the changed separations only (a
+  // choice that is exact in the limit of slow deformation; see the doc). Throws
+  // std::invalid_argument for a non-finite strain, one <= -1, or one on an axis that is not
+  // periodic. The neighbour list is rebuilt when the deformation, added to the drift, could have
+  // brought an unlisted pair within range.
+  void deform_periodic_box(const Vec<D>& strain);
+
 private:
   void validate_scene() const;
   void rebuild_neighbours();
@@ -113,6 +124,9 @@ private:
   std::vector<Vec<D>> reference_position_; // at the last rebuild
   std::vector<double> reference_wall_offset_;
   double largest_drift_sq_ = 0.0;          // since the last rebuild, m^2
+  // Since the last rebuild: how much box deformation may have changed a listed pair's separation
+  // (sum of the largest |strain| times the longest listed separation), m.
+  double affine_stretch_m_ = 0.0;
   std::vector<std::vector<Vec<D>>> thread_force_;   // per extra thread
   std::vector<std::vector<Spin<D>>> thread_torque_;
   std::vector<std::vector<std::uint32_t>> thread_bonds_; // bond indices per thread
