@@ -19,6 +19,7 @@ struct BenderArgs {
   std::string output = "bender-test";
   bool json = false;
   int stack = 1;
+  std::optional<int> threads; // the snapshot's own when not given
   std::optional<double> permittivity;
   waves::SpecimenBenderSettings settings;
 };
@@ -27,7 +28,8 @@ int run_bender(const BenderArgs& a) {
   const int dimension = dem::snapshot_dimension(a.snapshot);
   if (dimension != 2)
     throw UsageError("bender: " + a.snapshot + " holds a 3-D run; the virtual bender test needs a pseudo-2-D specimen");
-  const dem::Snapshot<2> s = dem::read_snapshot<2>(a.snapshot);
+  dem::Snapshot<2> s = dem::read_snapshot<2>(a.snapshot);
+  if (a.threads) s.settings.threads = *a.threads;
   dem::System<2> specimen(a.stack > 1 ? waves::stack_specimen(dem::System<2>(s.state, s.settings), a.stack) : s.state,
                           s.settings);
   const std::string relaxation = relax_for_test(specimen);
@@ -53,6 +55,8 @@ Command bender_command() {
             sub.add_flag("--json", a->json, "Print one JSON object on stdout");
             sub.add_option("--stack", a->stack, "Test a column of this many copies of the specimen stacked along z")
                 ->capture_default_str()->check(CLI::Range(1, 1000));
+            sub.add_option("--threads", a->threads, "OpenMP threads for the DEM runs (default: the snapshot's)")
+                ->check(CLI::Range(1, 256));
             sub.add_option("--permittivity", a->permittivity,
                            "Pore fluid's relative permittivity, for the thesis' effective density (eq. 4.11)");
             add_specimen_test_options(sub, a->settings);

@@ -60,7 +60,8 @@ TEST_CASE("bender tests a compression hold point and reports every method", "[cl
   const std::string scene = std::string(BENDERLAB_SOURCE_DIR) + "/experiments/compression/reduced_water_ph4.toml";
   REQUIRE(run_cli("compress " + in_quotes(scene) + " --output " + in_quotes(scratch / "compress")).exit_code == 0);
   const auto snapshot = scratch / "compress" / "snapshot_hold_20kPa.h5";
-  const CliResult r = run_cli("bender " + in_quotes(snapshot) + " --layers 2 --permittivity 80 --json --output " +
+  // Two threads where the snapshot says one: the option replaces the snapshot's setting.
+  const CliResult r = run_cli("bender " + in_quotes(snapshot) + " --layers 2 --permittivity 80 --threads 2 --json --output " +
                               in_quotes(scratch / "test"));
   REQUIRE(r.exit_code == 0);
   const auto doc = nlohmann::json::parse(r.out);
@@ -99,4 +100,5 @@ TEST_CASE("bender refuses a file that is not a snapshot, naming it", "[cli][bend
   CHECK(r.exit_code != 0);
   CHECK(r.err.find("not_a_snapshot.h5") != std::string::npos);
   CHECK_FALSE(std::filesystem::exists(scratch / "out" / "shot.csv"));
+  CHECK(run_cli("bender " + in_quotes(bad) + " --threads 0 --output " + in_quotes(scratch / "out")).exit_code == 2);
 }
