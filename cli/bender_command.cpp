@@ -4,6 +4,7 @@
 #include "specimen_test_spec.hpp"
 
 #include "benderlab/dem/snapshot.hpp"
+#include "benderlab/dem/specimen.hpp"
 #include "benderlab/waves/stacked_specimen.hpp"
 
 #include <fmt/core.h>
@@ -19,6 +20,7 @@ struct BenderArgs {
   std::string output = "bender-test";
   bool json = false;
   int stack = 1;
+  bool laterally_periodic = false;
   std::optional<int> threads; // the snapshot's own when not given
   std::optional<double> permittivity;
   waves::SpecimenBenderSettings settings;
@@ -30,12 +32,17 @@ int run_bender(const BenderArgs& a) {
     throw UsageError("bender: " + a.snapshot + " holds a 3-D run; the virtual bender test needs a pseudo-2-D specimen");
   dem::Snapshot<2> s = dem::read_snapshot<2>(a.snapshot);
   if (a.threads) s.settings.threads = *a.threads;
-  dem::System<2> specimen(a.stack > 1 ? waves::stack_specimen(dem::System<2>(s.state, s.settings), a.stack) : s.state,
+  dem::SceneState<2> state = s.state;
+  if (a.laterally_periodic) state = dem::make_laterally_periodic(dem::System<2>(state, s.settings));
+  dem::System<2> specimen(a.stack > 1 ? waves::stack_specimen(dem::System<2>(state, s.settings), a.stack) : state,
                           s.settings);
   const std::string relaxation = relax_for_test(specimen);
   VirtualTestSpec spec = specimen_test_spec(a.snapshot, specimen, s.settings, a.settings, a.permittivity);
   spec.notes.push_back(relaxation);
   spec.pictures = write_tested_configuration(specimen, a.snapshot, a.output);
+  if (a.laterally_periodic)
+    spec.notes.push_back("side walls taken away, x periodic over their distance (dem::make_laterally_periodic), "
+                         "relaxed before the test");
   if (a.stack > 1)
     spec.notes.push_back(fmt::format("column of {} copies of the snapshot's specimen stacked along z and relaxed "
                                      "(waves/stacked_specimen.hpp)",
@@ -55,6 +62,8 @@ Command bender_command() {
             sub.add_flag("--json", a->json, "Print one JSON object on stdout");
             sub.add_option("--stack", a->stack, "Test a column of this many copies of the specimen stacked along z")
                 ->capture_default_str()->check(CLI::Range(1, 1000));
+            sub.add_flag("--laterally-periodic", a->laterally_periodic,
+                         "Take the side walls away and make x periodic before the test (adds the static shear probe)");
             sub.add_option("--threads", a->threads, "OpenMP threads for the DEM runs (default: the snapshot's)")
                 ->check(CLI::Range(1, 256));
             sub.add_option("--permittivity", a->permittivity,

@@ -7,6 +7,7 @@
 #include "benderlab/dem/specimen.hpp"
 #include "benderlab/dem/stages.hpp"
 #include "benderlab/models/effective_density.hpp"
+#include "benderlab/waves/static_shear_probe.hpp"
 
 #include <filesystem>
 
@@ -53,7 +54,7 @@ VirtualTestSpec specimen_test_spec(const std::string& title, const dem::System<2
   const double bottom_pa = dem::wall_normal_stress(specimen, dem::index_of(dem::BoxWall::bottom), width, t);
   const double loaded = static_cast<double>(k.force_carrying_rods) / static_cast<double>(k.rods);
   spec.specimen_measures = {{"vertical_stress_pa", 0.5 * (top_pa + bottom_pa)},
-                            {"void_ratio", dem::void_ratio(specimen.particles(), dem::box_area_m2(specimen))},
+                            {"void_ratio", dem::specimen_void_ratio(specimen)},
                             {"rods", static_cast<double>(k.rods)},
                             {"force_carrying_rod_fraction", loaded},
                             {"mechanical_contacts", static_cast<double>(k.mechanical_contacts)},
@@ -69,7 +70,7 @@ VirtualTestSpec specimen_test_spec(const std::string& title, const dem::System<2
       fmt::format("specimen {:.4g} x {:.4g} um, {} spheres, void ratio {:.4g}, sigma'z {:.4g} kPa (top) / {:.4g} kPa "
                   "(bottom)",
                   1e6 * width, 1e6 * dem::box_height_m(specimen), specimen.particles().size(),
-                  dem::void_ratio(specimen.particles(), dem::box_area_m2(specimen)),
+                  dem::specimen_void_ratio(specimen),
                   dem::wall_normal_stress(specimen, dem::index_of(dem::BoxWall::top), width, t) / 1e3,
                   dem::wall_normal_stress(specimen, dem::index_of(dem::BoxWall::bottom), width, t) / 1e3),
       fmt::format("pseudo-2-D volume: box area x slab thickness 2R = {:.3g} um (stresses, density and G0 per the "
@@ -82,10 +83,23 @@ VirtualTestSpec specimen_test_spec(const std::string& title, const dem::System<2
                   "set the probe run's pulse (at most 0.1 of the cut-off)",
                   plan.vs_estimate_m_s, plan.mean_field.mechanical_contacts, plan.mean_field.long_range_springs),
       "receiver signals: run with the pulse minus the same run without it (removes the specimen's creep)",
-      "no static shear probe: between fixed side walls a simple shear pushes the rods into the walls (measured "
-      "1695 MPa on the built-in specimen, 3.7x the Voigt bound): it needs a laterally periodic specimen",
       "rods are ~10 um long: a wavelength of a few rod lengths makes this a near-field, dispersive test "
       "(a taller column: benderlab bender SNAPSHOT --stack N)"};
+  if (dem::has_side_walls(specimen)) {
+    spec.notes.push_back("no static shear probe: between fixed side walls a simple shear pushes the rods into the walls "
+                         "(measured 1695 MPa on the built-in specimen, 3.7x the Voigt bound): test a laterally "
+                         "periodic specimen (--laterally-periodic) for it");
+  } else {
+    // The held layers are the driven rods and the rods touching the top wall, whole.
+    const auto top_rods = waves::rods_near_wall(specimen, dem::BoxWall::top, settings.transmitter_gap_m);
+    StageBars bars;
+    bars.update("static shear probe", 0.0);
+    spec.static_probe = waves::static_shear_probe(plan.state, system, plan.test.transmitter, top_rods, width, t);
+    bars.finish();
+    spec.notes.push_back(fmt::format("static shear probe on the laterally periodic specimen, held layers: the driven "
+                                     "rods and the {} spheres of the rods within {:.3g} um of the top wall",
+                                     top_rods.size(), 1e6 * settings.transmitter_gap_m));
+  }
   spec.retune = [plan, settings](VirtualTestSpec& tuned, double probe_vs) {
     waves::SpecimenBenderPlan p = plan;
     const bool capped = waves::tune_pulse(p, probe_vs, settings.travel_times, settings.max_cutoff_fraction, settings);

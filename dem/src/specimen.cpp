@@ -1,5 +1,7 @@
 #include "benderlab/dem/specimen.hpp"
 
+#include "benderlab/dem/measurements.hpp"
+
 #include "number_text.hpp"
 
 #include <algorithm>
@@ -47,16 +49,32 @@ struct AlignedRods {
 
 } // namespace
 
-void require_specimen_box(const System<2>& system) {
+bool has_side_walls(const System<2>& system) {
   const auto& walls = system.walls();
   const char* names[] = {"bottom", "top", "left", "right"};
-  bool ok = walls.size() == 4;
-  for (std::size_t w = 0; ok && w < 4; ++w) ok = walls[w].name == names[w];
+  const bool periodic = system.box().periodic[0];
+  const std::size_t expected = periodic ? 2 : 4;
+  bool ok = walls.size() == expected;
+  for (std::size_t w = 0; ok && w < expected; ++w) ok = walls[w].name == names[w];
   if (!ok) {
     throw std::invalid_argument("specimen: the system needs the four walls bottom, top, left, right of "
-                                "specimen_box_walls (in that order), it has " + std::to_string(walls.size()) +
-                                " walls");
+                                "specimen_box_walls (in that order), or bottom and top with a periodic x axis; it has " +
+                                std::to_string(walls.size()) + " walls" + (periodic ? " and a periodic x axis" : ""));
   }
+  return !periodic;
+}
+
+void require_specimen_box(const System<2>& system) { has_side_walls(system); }
+
+SceneState<2> make_laterally_periodic(const System<2>& specimen) {
+  if (!has_side_walls(specimen)) throw std::invalid_argument("specimen: it is laterally periodic already");
+  SceneState<2> s = specimen.state();
+  s.box.lower_m.x() = s.walls[index_of(BoxWall::left)].offset_m;
+  s.box.upper_m.x() = -s.walls[index_of(BoxWall::right)].offset_m;
+  s.box.periodic = {true, false};
+  s.walls.resize(2); // bottom and top
+  std::erase_if(s.wall_history, [](const WallHistory<2>& h) { return h.wall >= 2; });
+  return s;
 }
 
 std::vector<Wall<2>> specimen_box_walls(double width_m, double height_m) {
@@ -76,7 +94,7 @@ std::vector<Wall<2>> specimen_box_walls(double width_m, double height_m) {
 
 // The walls' offsets are n.x: bottom and left at +coordinate, top and right at -coordinate.
 double box_width_m(const System<2>& system) {
-  require_specimen_box(system);
+  if (!has_side_walls(system)) return system.box().length_m().x();
   return -system.walls()[index_of(BoxWall::right)].offset_m - system.walls()[index_of(BoxWall::left)].offset_m;
 }
 
@@ -86,6 +104,29 @@ double box_height_m(const System<2>& system) {
 }
 
 double box_area_m2(const System<2>& system) { return box_width_m(system) * box_height_m(system); }
+
+double specimen_void_ratio(const System<2>& specimen) {
+  if (has_side_walls(specimen)) return void_ratio(specimen.particles(), box_area_m2(specimen));
+  Particles<2> whole = specimen.particles();
+  const MinimumImage<2> image(specimen.box());
+  std::vector<Vec<2>> first_of_rod;
+  for (std::size_t i = 0; i < whole.size(); ++i) {
+    const std::int32_t rod = whole.rod[i];
+    if (rod == no_rod) continue;
+    const auto r = static_cast<std::size_t>(rod);
+    if (r >= first_of_rod.size()) first_of_rod.resize(r + 1, Vec<2>::Constant(std::nan("")));
+    if (std::isnan(first_of_rod[r].x())) first_of_rod[r] = whole.position[i];
+    whole.position[i] = first_of_rod[r] + image(Vec<2>(whole.position[i] - first_of_rod[r]));
+  }
+  return void_ratio(whole, box_area_m2(specimen));
+}
+
+double specimen_horizontal_stress_pa(const System<2>& specimen, double thickness_m) {
+  if (has_side_walls(specimen)) {
+    return wall_normal_stress(specimen, index_of(BoxWall::right), box_height_m(specimen), thickness_m);
+  }
+  return average_stress(specimen, box_area_m2(specimen) * thickness_m).total()(0, 0);
+}
 
 double straight_rod_area_m2(int sphere_count, double radius_m, double overlap_m) {
   if (sphere_count < 1) throw std::invalid_argument("rod area: sphere count must be at least 1");

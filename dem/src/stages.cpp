@@ -31,7 +31,7 @@ double bottom_stress_pa(const System<2>& system) {
 }
 
 double horizontal_stress_pa(const System<2>& system) {
-  return wall_normal_stress(system, index_of(BoxWall::right), box_height_m(system), slab_thickness_m(system));
+  return specimen_horizontal_stress_pa(system, slab_thickness_m(system));
 }
 
 StageReport report_of(const System<2>& system, std::uint64_t steps, StageStop stop, std::string why) {
@@ -40,17 +40,18 @@ StageReport report_of(const System<2>& system, std::uint64_t steps, StageStop st
   r.vertical_stress_pa = vertical_stress_pa(system);
   r.bottom_stress_pa = bottom_stress_pa(system);
   r.horizontal_stress_pa = horizontal_stress_pa(system);
-  r.void_ratio = void_ratio(system.particles(), box_area_m2(system));
+  r.void_ratio = specimen_void_ratio(system);
   r.stop = stop;
   r.why = std::move(why);
   return r;
 }
 
-// Every wall still, moving along no table: stages own the wall motion.
+// Every wall still, moving along no table: stages own the wall motion. A laterally periodic
+// specimen has no right wall: only the isotropic compression moves one, and it needs side walls.
 void set_wall_speeds(System<2>& system, double top_m_s, double right_m_s) {
   for (std::size_t w = 0; w < system.walls().size(); ++w) system.wall(w).motion = WallMotion{};
   system.wall(index_of(BoxWall::top)).motion.velocity_m_s = top_m_s;
-  system.wall(index_of(BoxWall::right)).motion.velocity_m_s = right_m_s;
+  if (has_side_walls(system)) system.wall(index_of(BoxWall::right)).motion.velocity_m_s = right_m_s;
 }
 
 [[noreturn]] void throw_at_cap(const System<2>& system, const char* stage, std::uint64_t steps,
@@ -97,7 +98,10 @@ void add_affine_velocity(System<2>& system, double sign) {
 StageReport compress_isotropically(System<2>& system, const IsotropicCompressionSettings& settings,
                                    const StageProgress& progress) {
   const char* stage = "isotropic compression";
-  require_specimen_box(system);
+  if (!has_side_walls(system)) {
+    throw std::invalid_argument("isotropic compression: the specimen needs its side walls (prepare it walled, then "
+                                "make it laterally periodic with make_laterally_periodic)");
+  }
   require_finite(settings.wall_speed_m_s, stage, "wall speed", "m/s", true);
   require_finite(settings.interactions_per_rod, stage, "interactions per rod", "", true);
   require_finite(settings.height_to_width, stage, "height to width ratio", "", true);

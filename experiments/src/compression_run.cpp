@@ -32,16 +32,15 @@ double slab_thickness_m(const System<2>& system) {
 CompressionRecord measure(const System<2>& system, const std::string& stage) {
   const double thickness = slab_thickness_m(system);
   const double width = dem::box_width_m(system);
-  const double height = dem::box_height_m(system);
   CompressionRecord r;
   r.stage = stage;
   r.step = system.step_count();
   r.time_s = system.time_s();
-  r.void_ratio = dem::void_ratio(system.particles(), dem::box_area_m2(system));
+  r.void_ratio = dem::specimen_void_ratio(system);
   r.top_stress_pa = dem::wall_normal_stress(system, index_of(BoxWall::top), width, thickness);
   r.bottom_stress_pa = dem::wall_normal_stress(system, index_of(BoxWall::bottom), width, thickness);
   r.vertical_stress_pa = 0.5 * (r.top_stress_pa + r.bottom_stress_pa);
-  r.horizontal_stress_pa = dem::wall_normal_stress(system, index_of(BoxWall::right), height, thickness);
+  r.horizontal_stress_pa = dem::specimen_horizontal_stress_pa(system, thickness);
   const auto average = dem::average_stress(system, dem::box_area_m2(system) * thickness).total();
   r.average_stress_xx_pa = average(0, 0);
   r.average_stress_zz_pa = average(1, 1);

@@ -92,6 +92,26 @@ TEST_CASE("bender tests a compression hold point and reports every method", "[cl
   CHECK(r.err.find("relaxed before the test") != std::string::npos);
 }
 
+TEST_CASE("bender on a laterally periodic specimen adds the static shear probe", "[cli][bender]") {
+  const ScratchFolder scratch("bender_periodic");
+  const std::string scene = std::string(BENDERLAB_SOURCE_DIR) + "/experiments/compression/reduced_water_ph4.toml";
+  REQUIRE(run_cli("compress " + in_quotes(scene) + " --output " + in_quotes(scratch / "compress")).exit_code == 0);
+  const auto snapshot = scratch / "compress" / "snapshot_hold_20kPa.h5";
+  const CliResult r = run_cli("bender " + in_quotes(snapshot) + " --laterally-periodic --json --output " +
+                              in_quotes(scratch / "test"));
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  const auto doc = nlohmann::json::parse(r.out);
+  const auto& probe = doc.at("static_probe");
+  REQUIRE(probe.is_object());
+  CHECK(probe.at("converged").get<bool>());
+  // The relaxed modulus lies below the mean-field (Voigt) bound, which assumes affine motion.
+  const double g = probe.at("g_pa").get<double>();
+  CHECK(g > 0.0);
+  CHECK(g < doc.at("static_mean_field_g_pa").get<double>());
+  CHECK(doc.at("methods").size() == 7);
+}
+
 TEST_CASE("bender refuses a file that is not a snapshot, naming it", "[cli][bender]") {
   const ScratchFolder scratch("bender_bad");
   const auto bad = scratch / "not_a_snapshot.h5";

@@ -30,14 +30,35 @@ inline constexpr std::size_t index_of(BoxWall wall) { return static_cast<std::si
 std::vector<Wall<2>> specimen_box_walls(double width_m, double height_m);
 
 // Throws std::invalid_argument unless the system's walls are those of specimen_box_walls (by name
-// and order), which the stages and the functions below rely on.
+// and order), or, for a laterally periodic specimen (make_laterally_periodic), its bottom and top
+// walls alone with a periodic x axis: what the stages and the functions below rely on.
 void require_specimen_box(const System<2>& system);
 
-// Current extent of the four-wall box of a specimen (m, m^2), from the walls' offsets. Throws
-// std::invalid_argument when the system does not have the four walls of specimen_box_walls.
+// True for the four walls of specimen_box_walls, false for a laterally periodic specimen; throws as
+// require_specimen_box.
+bool has_side_walls(const System<2>& system);
+
+// The specimen with its side walls taken away and x periodic over the distance between them
+// (docs/virtual-bender-test.md, "Laterally periodic"): the rods that leaned on the left wall now
+// meet those that leaned on the right one, about 2R apart, across the seam; relax it before use.
+// Contact history with the bottom and top walls is kept. Throws std::invalid_argument unless the
+// specimen has the four walls of specimen_box_walls.
+SceneState<2> make_laterally_periodic(const System<2>& specimen);
+
+// Current extent of the box of a specimen (m, m^2): from the walls' offsets, or the periodic
+// length along x. Throws std::invalid_argument as require_specimen_box.
 double box_width_m(const System<2>& system);
 double box_height_m(const System<2>& system);
 double box_area_m2(const System<2>& system);
+
+// Void ratio of the specimen (measurements.hpp void_ratio over box_area_m2); in a laterally
+// periodic one each rod is taken whole, at the images of its spheres nearest its first sphere,
+// so a bond across the seam is not counted as two separate discs. (Contacts between rods across
+// the seam are not subtracted: lenses of about 1e-4 of a disc at the overlaps reached.)
+double specimen_void_ratio(const System<2>& specimen);
+// Horizontal stress (Pa, compression positive) on a slab `thickness_m` thick: the right wall's,
+// or in a laterally periodic specimen sigma_xx of the particle-in-volume average over the box.
+double specimen_horizontal_stress_pa(const System<2>& specimen, double thickness_m);
 
 // Projected area (x-z plane) of a straight rod of `sphere_count` spheres of radius R whose
 // neighbours overlap by `overlap_m` (m^2). Throws std::invalid_argument when the overlap is outside
