@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <random>
 #include <stdexcept>
@@ -36,8 +37,11 @@ struct AlignedRods {
   double spacing_m;
   double contact_distance_m; // centre distance below which two spheres are too close
 
+  double period_m = std::numeric_limits<double>::infinity(); // along x, when periodic
+
   bool too_close(const Vec<2>& a, const Vec<2>& b) const {
-    const Vec<2> d = a - b;
+    Vec<2> d = a - b;
+    if (std::isfinite(period_m)) d.x() -= period_m * std::round(d.x() / period_m); // the nearest image
     const double reach = (sphere_count - 1) * spacing_m + contact_distance_m;
     if (std::abs(d.x()) >= reach || std::abs(d.y()) >= contact_distance_m) return false;
     const double limit = sphere_count - 1;
@@ -167,10 +171,14 @@ SceneState<2> generate_gas(const InteractionParameters& parameters, const GasSet
   const double width = std::sqrt(area / settings.height_to_width);
   const double height = settings.height_to_width * width; // equal to width for the square box
 
-  const AlignedRods rods{settings.spheres_per_rod, 2.0 * radius - overlap, 2.0 * radius + settings.gap_m};
+  const bool periodic = settings.laterally_periodic;
+  AlignedRods rods{settings.spheres_per_rod, 2.0 * radius - overlap, 2.0 * radius + settings.gap_m};
+  if (periodic) rods.period_m = width;
   const double half_span = 0.5 * (settings.spheres_per_rod - 1) * rods.spacing_m;
   const double clearance = radius + settings.gap_m; // from a sphere centre to a wall
-  const double x_low = clearance + half_span;
+  // A periodic rod must not meet its own image: its length plus the gap stays below the width.
+  const double x_low = periodic ? (2.0 * (half_span + radius) + settings.gap_m < width ? 0.0 : 0.5 * width)
+                                : clearance + half_span;
   const double z_low = clearance;
   if (!(width - x_low > x_low) || !(height - z_low > z_low)) {
     throw std::invalid_argument("gas generation: a rod of " + number_text(2.0 * (half_span + radius)) +
@@ -180,7 +188,7 @@ SceneState<2> generate_gas(const InteractionParameters& parameters, const GasSet
                                 number_text(settings.height_to_width) + ")");
   }
   std::mt19937_64 random(settings.seed);
-  std::uniform_real_distribution<double> x_position(x_low, width - x_low);
+  std::uniform_real_distribution<double> x_position(x_low, periodic ? width : width - x_low);
   std::uniform_real_distribution<double> z_position(z_low, height - z_low);
 
   std::vector<Vec<2>> centres;
@@ -207,6 +215,10 @@ SceneState<2> generate_gas(const InteractionParameters& parameters, const GasSet
   scene.box.lower_m = Vec<2>::Zero();
   scene.box.upper_m = Vec<2>(width, height);
   scene.walls = specimen_box_walls(width, height);
+  if (periodic) {
+    scene.walls.resize(2); // bottom and top
+    scene.box.periodic = {true, false};
+  }
   for (const Vec<2>& centre : centres) {
     RodSpec<2> rod;
     rod.centre_m = centre;

@@ -67,9 +67,10 @@ void set_wall_speeds(System<2>& system, double top_m_s, double right_m_s) {
 void add_affine_velocity(System<2>& system, double sign) {
   const double width = box_width_m(system);
   const double height = box_height_m(system);
-  const double x_left = system.walls()[index_of(BoxWall::left)].offset_m;
+  const double x_left = has_side_walls(system) ? system.walls()[index_of(BoxWall::left)].offset_m : 0.0;
   const double z_bottom = system.walls()[index_of(BoxWall::bottom)].offset_m;
-  const double u_right = system.walls()[index_of(BoxWall::right)].motion.velocity_m_s;
+  // Without side walls the box deformation carries the rods along x (run_with_periodic_width).
+  const double u_right = has_side_walls(system) ? system.walls()[index_of(BoxWall::right)].motion.velocity_m_s : 0.0;
   const double u_top = system.walls()[index_of(BoxWall::top)].motion.velocity_m_s;
   Particles<2>& p = system.mutable_particles();
 
@@ -93,15 +94,23 @@ void add_affine_velocity(System<2>& system, double sign) {
   }
 }
 
+// A laterally periodic specimen: `steps` steps in which the periodic width shrinks with the height
+// (the top wall moving in at `top_speed_m_s`), so that the box keeps its shape as the walled one
+// does with its right wall.
+void run_with_periodic_width(System<2>& system, std::uint64_t steps, double top_speed_m_s) {
+  for (std::uint64_t s = 0; s < steps; ++s) {
+    const double strain = -top_speed_m_s * system.time_step_s() / box_height_m(system);
+    system.deform_periodic_box(Vec<2>(strain, 0.0));
+    system.step();
+  }
+}
+
 } // namespace
 
 StageReport compress_isotropically(System<2>& system, const IsotropicCompressionSettings& settings,
                                    const StageProgress& progress) {
   const char* stage = "isotropic compression";
-  if (!has_side_walls(system)) {
-    throw std::invalid_argument("isotropic compression: the specimen needs its side walls (prepare it walled, then "
-                                "make it laterally periodic with make_laterally_periodic)");
-  }
+  const bool side_walls = has_side_walls(system);
   require_finite(settings.wall_speed_m_s, stage, "wall speed", "m/s", true);
   require_finite(settings.interactions_per_rod, stage, "interactions per rod", "", true);
   require_finite(settings.height_to_width, stage, "height to width ratio", "", true);
@@ -120,7 +129,11 @@ StageReport compress_isotropically(System<2>& system, const IsotropicCompression
   const double solid_area = solid_area_m2(system.particles());
   for (std::uint64_t steps = 0; steps < settings.max_steps;) {
     const std::uint64_t chunk = std::min(settings.check_interval_steps, settings.max_steps - steps);
-    system.run(chunk);
+    if (side_walls) {
+      system.run(chunk);
+    } else {
+      run_with_periodic_width(system, chunk, settings.wall_speed_m_s);
+    }
     steps += chunk;
     if (box_area_m2(system) <= solid_area) {
       // The walls have crushed the rods: no void is left to measure, and nothing to report.
@@ -137,7 +150,7 @@ StageReport compress_isotropically(System<2>& system, const IsotropicCompression
     const Coordination c = coordination(system);
     const double per_rod = c.mechanical_per_rod + c.long_range_per_rod;
     state.str("");
-    state << "top wall " << top << " Pa, right wall " << right << " Pa, " << per_rod
+    state << "top wall " << top << " Pa, " << (side_walls ? "right wall " : "sigma_xx ") << right << " Pa, " << per_rod
           << " interactions per rod (" << c.mechanical_per_rod << " mechanical), transition at "
           << settings.interactions_per_rod;
     if (top > 0.0 && right > 0.0 && per_rod >= settings.interactions_per_rod) {

@@ -9,7 +9,7 @@ namespace {
 
 dem::GasSettings read_specimen(StrictTable& t) {
   t.take_only({"rods", "sphere_count", "radius_m", "density_kg_m3", "charges", "void_ratio", "seed", "gap_m",
-               "height_to_width"});
+               "height_to_width", "laterally_periodic"});
   dem::GasSettings g;
   g.rod_count = static_cast<int>(optional_count(t, "rods", static_cast<std::uint64_t>(g.rod_count)));
   g.spheres_per_rod = static_cast<int>(optional_count(t, "sphere_count", static_cast<std::uint64_t>(g.spheres_per_rod)));
@@ -20,6 +20,7 @@ dem::GasSettings read_specimen(StrictTable& t) {
   g.seed = optional_seed(t, "seed", g.seed);
   g.gap_m = non_negative_or(t, "gap_m", g.gap_m);
   g.height_to_width = positive_or(t, "height_to_width", g.height_to_width);
+  g.laterally_periodic = t.optional_bool("laterally_periodic").value_or(g.laterally_periodic);
   return g;
 }
 

@@ -125,6 +125,13 @@ std::optional<std::string> StrictTable::optional_string(std::string_view key) {
   return node->as_string()->get();
 }
 
+std::optional<bool> StrictTable::optional_bool(std::string_view key) {
+  const toml::node* node = find(key);
+  if (!node) return std::nullopt;
+  if (!node->is_boolean()) fail(key, "expected true or false, found " + type_name(*node));
+  return node->as_boolean()->get();
+}
+
 std::optional<std::vector<double>> StrictTable::optional_numbers(std::string_view key, std::size_t length,
                                                                  std::string_view layout) {
   const toml::node* node = find(key);

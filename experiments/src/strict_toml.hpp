@@ -50,6 +50,7 @@ public:
   std::int64_t integer(std::string_view key);
   std::optional<std::int64_t> optional_integer(std::string_view key);
   std::optional<std::string> optional_string(std::string_view key);
+  std::optional<bool> optional_bool(std::string_view key);
   // `length` numbers (0: any number), `layout` says what they are, e.g. "[x, z]".
   std::vector<double> numbers(std::string_view key, std::size_t length, std::string_view layout);
   std::optional<std::vector<double>> optional_numbers(std::string_view key, std::size_t length,

@@ -1,7 +1,7 @@
-// A specimen made laterally periodic (specimen.hpp make_laterally_periodic): its box, its void
-// ratio unchanged by moving a rod across the seam (the solid area is invariant under a periodic
-// shift), the horizontal stress from the particle average, and the stages with and without side
-// walls.
+// Laterally periodic specimens: made from a walled one (make_laterally_periodic) or generated so
+// (GasSettings::laterally_periodic). Their box, the void ratio unchanged by moving a rod across
+// the seam (the solid area is invariant under a periodic shift), the horizontal stress from the
+// particle average, and the stages without side walls: the periodic width shrinks with the height.
 #include <catch2/catch.hpp>
 
 #include "benderlab/dem/measurements.hpp"
@@ -14,11 +14,12 @@ using namespace benderlab::dem;
 
 namespace {
 
-SceneState<2> gas_of(int rods) {
+SceneState<2> gas_of(int rods, bool periodic = false, double void_ratio = 8.0) {
   GasSettings g;
   g.rod_count = rods;
   g.spheres_per_rod = 7;
-  g.void_ratio = 8.0;
+  g.void_ratio = void_ratio;
+  g.laterally_periodic = periodic;
   g.seed = 4;
   return generate_gas(thesis_table_3_1(0.5, 0.0), g);
 }
@@ -63,8 +64,6 @@ TEST_CASE("making a specimen laterally periodic keeps the box and the void ratio
 TEST_CASE("a laterally periodic specimen loads without side walls", "[dem][specimen][periodic]") {
   SceneState<2> walled = gas_of(12);
   System<2> periodic(make_laterally_periodic(System<2>(walled, {})), {});
-  IsotropicCompressionSettings iso;
-  CHECK_THROWS_WITH(compress_isotropically(periodic, iso), Catch::Contains("needs its side walls"));
   // Loading from the gas: the top wall comes down until both walls carry the target.
   OneDimensionalSettings load;
   load.target_stress_pa = 1e3;
@@ -77,4 +76,49 @@ TEST_CASE("a laterally periodic specimen loads without side walls", "[dem][speci
   const double sigma_xx = average_stress(periodic, box_area_m2(periodic) * thickness).total()(0, 0);
   CHECK(specimen_horizontal_stress_pa(periodic, thickness) == sigma_xx);
   CHECK(r.horizontal_stress_pa == Approx(sigma_xx).epsilon(1e-12));
+}
+
+TEST_CASE("a laterally periodic gas: rods across the seam, none within the gap of another", "[dem][specimen][periodic]") {
+  const SceneState<2> scene = gas_of(40, true, 20.0);
+  const System<2> gas(scene, {});
+  CHECK_FALSE(has_side_walls(gas));
+  CHECK(specimen_void_ratio(gas) == Approx(20.0).epsilon(1e-9));
+  const Particles<2>& p = gas.particles();
+  double closest = INFINITY;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    for (std::size_t j = i + 1; j < p.size(); ++j) {
+      if (p.rod[i] == p.rod[j]) continue;
+      closest = std::min(closest, minimum_image(gas.box(), Vec<2>(p.position[i] - p.position[j])).norm());
+    }
+  }
+  CHECK(closest >= 2.0 * 0.5e-6 + 0.5e-6 - 1e-15); // 2R + the gap, through the seam too
+  std::size_t across = 0; // rods with spheres on both sides of the seam
+  for (std::int32_t rod = 0; rod < 40; ++rod) {
+    double low = INFINITY, high = -INFINITY;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      if (p.rod[i] != rod) continue;
+      low = std::min(low, p.position[i].x());
+      high = std::max(high, p.position[i].x());
+    }
+    if (high - low > 0.5 * box_width_m(gas)) ++across;
+  }
+  CHECK(across > 0);
+}
+
+TEST_CASE("isotropic compression of a laterally periodic gas keeps the box shape", "[dem][specimen][periodic]") {
+  System<2> system(gas_of(24, true, 20.0), {});
+  const double width = box_width_m(system), height = box_height_m(system);
+  IsotropicCompressionSettings settings;
+  settings.wall_speed_m_s = 10.0;
+  settings.max_steps = 400'000;
+  const StageReport r = compress_isotropically(system, settings);
+  CHECK(r.stop == StageStop::fluid_solid_transition);
+  CHECK(r.why.find("sigma_xx") != std::string::npos);
+  CHECK(r.horizontal_stress_pa > 0.0);
+  // The top wall travelled speed x time; the periodic width shrank in proportion.
+  const double travel = settings.wall_speed_m_s * static_cast<double>(r.steps) * system.time_step_s();
+  CHECK(box_height_m(system) == Approx(height - travel).epsilon(1e-9));
+  CHECK(box_width_m(system) / box_height_m(system) == Approx(width / height).epsilon(1e-9));
+  CHECK(r.void_ratio < 5.0);
+  CHECK(system.walls()[1].motion.velocity_m_s == 0.0);
 }

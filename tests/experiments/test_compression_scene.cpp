@@ -126,6 +126,11 @@ TEST_CASE("a compression scene file gives the settings it names", "[experiments]
   CHECK(tall.isotropic.height_to_width == 2.5);
   CHECK(s.specimen.height_to_width == 1.0);
   CHECK(s.isotropic.height_to_width == 1.0);
+  // Side walls by default; a laterally periodic specimen on request.
+  CHECK_FALSE(s.specimen.laterally_periodic);
+  CHECK(parse(edited("gap_m = 0.3e-6", "gap_m = 0.3e-6\nlaterally_periodic = true")).specimen.laterally_periodic);
+  CHECK_THROWS_WITH(parse(edited("gap_m = 0.3e-6", "gap_m = 0.3e-6\nlaterally_periodic = 1")),
+                    Catch::Contains("specimen.laterally_periodic: expected true or false, found"));
 
   REQUIRE(s.path.size() == 3);
   CHECK(s.path[0].direction == LegDirection::load);

@@ -76,6 +76,9 @@ struct GasSettings {
   // Box height / width: 1 is the thesis' square box; a taller box gives a specimen tall enough
   // for the virtual bender test in one piece (docs/virtual-bender-test.md).
   double height_to_width = 1.0;
+  // x periodic instead of the left and right walls (walls bottom and top only): rods may straddle
+  // the seam, and no side wall carries load or friction (docs/specimen-preparation.md).
+  bool laterally_periodic = false;
   std::uint64_t seed = 1;
   int attempts_per_rod = 100000;  // rejection-sampling cap before giving up with an error
 };

@@ -112,6 +112,10 @@ inline double controlled_stress_pa(double top_pa, double bottom_pa, bool loading
   return loading ? std::min(top_pa, bottom_pa) : std::max(top_pa, bottom_pa);
 }
 
+// A laterally periodic specimen (generate_gas with GasSettings::laterally_periodic, or
+// make_laterally_periodic) has no right wall: its periodic width shrinks at the same strain rate
+// as the height instead (System::deform_periodic_box, every step), and sigma_xx of the particle
+// average stands for the right wall's stress in the transition criterion.
 // Progress estimate: the interactions per rod over the transition value. Throws StageError at
 // the step cap, and std::runtime_error when the box has become smaller than the rods' area
 // before the transition (a box too narrow for its rods to reach the criterion: 12 short rods in a
