@@ -93,8 +93,8 @@ VirtualTestSpec specimen_test_spec(const std::string& title, const dem::System<2
     // The held layers are the driven rods and the rods touching the top wall, whole.
     const auto top_rods = waves::rods_near_wall(specimen, dem::BoxWall::top, settings.transmitter_gap_m);
     StageBars bars;
-    bars.update("static shear probe", 0.0);
-    spec.static_probe = waves::static_shear_probe(plan.state, system, plan.test.transmitter, top_rods, width, t);
+    spec.static_probe = waves::static_shear_probe(plan.state, system, plan.test.transmitter, top_rods, width, t, {},
+                                                  [&](double f) { bars.update("static shear probe", f); });
     bars.finish();
     spec.notes.push_back(fmt::format("static shear probe on the laterally periodic specimen, held layers: the driven "
                                      "rods and the {} spheres of the rods within {:.3g} um of the top wall",

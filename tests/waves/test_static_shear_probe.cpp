@@ -8,6 +8,7 @@
 #include "benderlab/waves/lattice_theory.hpp"
 #include "benderlab/waves/static_shear_probe.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 using namespace benderlab;
@@ -24,8 +25,14 @@ TEST_CASE("static shear probe on lattices tends to their relaxed shear modulus",
       const LatticeSettings settings = test::clay_lattice(kind, rows);
       const Lattice lattice = build_lattice(settings);
       const double width = lattice.state.box.length_m().x();
-      const StaticProbeResult r =
-          static_shear_probe(lattice.state, {}, lattice.rows.front(), lattice.rows.back(), width, thickness);
+      std::vector<double> done;
+      const StaticProbeResult r = static_shear_probe(lattice.state, {}, lattice.rows.front(), lattice.rows.back(),
+                                                     width, thickness, {}, [&](double f) { done.push_back(f); });
+      // Progress: never backwards, within [0, 1], the reference run (second half) complete.
+      REQUIRE_FALSE(done.empty());
+      CHECK(std::is_sorted(done.begin(), done.end()));
+      CHECK(done.front() >= 0.0);
+      CHECK(done.back() == Approx(1.0));
       const double expected = long_wave_shear_modulus_n_m(shear_wave_model(settings), settings) / thickness;
       const double error = r.shear_modulus_pa / expected - 1.0;
       INFO("kind " << static_cast<int>(kind) << ", " << rows << " rows: G = " << r.shear_modulus_pa << " Pa, "

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <set>
 #include <stdexcept>
 #include <string>
@@ -55,7 +56,8 @@ void release(dem::Particles<2>& p, std::uint32_t i) {
 // released and relax. With `steps` = 0 until the kinetic energy is below kinetic_to_elastic of
 // the spring energy the shear added, else for exactly that many steps (the reference run).
 Relaxed shear_and_relax(dem::SceneState<2> state, const dem::SystemSettings& settings, const Ids& bottom,
-                        const Ids& top, double strain, std::uint64_t steps, const StaticProbeSettings& s) {
+                        const Ids& top, double strain, std::uint64_t steps, const StaticProbeSettings& s,
+                        const std::function<void(double)>& done) {
   // The drag damps translations only; rotations need the contact dashpots, which change the
   // path to equilibrium but not the equilibrium itself. Zero ones get 0.2 sqrt(k m).
   const dem::Particles<2>& p0 = state.particles;
@@ -93,6 +95,7 @@ Relaxed shear_and_relax(dem::SceneState<2> state, const dem::SystemSettings& set
     const std::uint64_t n = steps == 0 ? s.check_interval_steps : std::min(s.check_interval_steps, steps - r.steps);
     system.run(n);
     r.steps += n;
+    if (done) done(static_cast<double>(r.steps) / static_cast<double>(steps == 0 ? s.max_steps : steps));
     if (steps != 0) continue;
     const dem::Energies e = system.energies();
     const double added = std::abs(spring_energy_j(e) - initial_springs);
@@ -109,10 +112,17 @@ Relaxed shear_and_relax(dem::SceneState<2> state, const dem::SystemSettings& set
 
 StaticProbeResult static_shear_probe(const dem::SceneState<2>& state, const dem::SystemSettings& system,
                                      const Ids& bottom, const Ids& top, double width_m, double thickness_m,
-                                     const StaticProbeSettings& s) {
+                                     const StaticProbeSettings& s, const ProbeProgress& progress) {
   check(state, bottom, top, width_m, thickness_m, s);
-  const Relaxed after = shear_and_relax(state, system, bottom, top, s.shear_strain, 0, s);
-  const Relaxed before = shear_and_relax(state, system, bottom, top, 0.0, after.steps, s);
+  // The sheared run is the first half of the work at most (it may stop before its cap), the
+  // reference run of as many steps the second.
+  const auto half = [&](double offset) {
+    return [&progress, offset](double f) {
+      if (progress) progress(offset + 0.5 * f);
+    };
+  };
+  const Relaxed after = shear_and_relax(state, system, bottom, top, s.shear_strain, 0, s, half(0.0));
+  const Relaxed before = shear_and_relax(state, system, bottom, top, 0.0, after.steps, s, half(0.5));
   const double area = width_m * thickness_m;
   StaticProbeResult result;
   // The spheres below pull the top layer back: tau = -F_x / area.

@@ -19,6 +19,7 @@
 #include "benderlab/dem/system.hpp"
 
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 namespace benderlab::waves {
@@ -40,10 +41,15 @@ struct StaticProbeResult {
   bool converged = false;        // the sheared run reached the kinetic-energy criterion
 };
 
+// Called now and then with the part of the probe done, in [0, 1] (the sheared run counts as the
+// first half: an estimate, as it may stop before its step cap).
+using ProbeProgress = std::function<void(double fraction_done)>;
+
 // Throws std::invalid_argument for an empty or overlapping layer, a top layer not above the
 // bottom one, a non-positive width or thickness, or a strain that is not finite and > 0.
 StaticProbeResult static_shear_probe(const dem::SceneState<2>& state, const dem::SystemSettings& system,
                                      const std::vector<std::uint32_t>& bottom, const std::vector<std::uint32_t>& top,
-                                     double width_m, double thickness_m, const StaticProbeSettings& settings = {});
+                                     double width_m, double thickness_m, const StaticProbeSettings& settings = {},
+                                     const ProbeProgress& progress = {});
 
 } // namespace benderlab::waves
