@@ -14,9 +14,10 @@ GROUPS = [
 
 def row(out, name):
     path = out / f"{name}.json"
-    if not path.exists():
-        return f"| {name} | failed (see {name}.log) | | | | |"
-    run = json.loads(path.read_text())
+    try:
+        run = json.loads(path.read_text())
+    except (OSError, ValueError):  # no file, or an empty one: the run failed or has not finished
+        return f"| {name} | no result (see {name}.log) | | | | |"
     fits = {f["index"]: f for f in run["fits"]}
 
     def value(index):
