@@ -1,6 +1,8 @@
 // System::deform_periodic_box: the homogeneous deformation of a periodic cell (docs/periodic-cell.md).
 #include "benderlab/dem/system.hpp"
 
+#include "benderlab/dem/rods.hpp"
+
 #include "number_text.hpp"
 
 #include <algorithm>
@@ -10,20 +12,17 @@
 namespace benderlab::dem {
 namespace {
 
-// Centre of mass of every rod, with the spheres taken at their images nearest the rod's first
-// sphere, so a rod that straddles a periodic boundary is not averaged across the box.
-template <int D> std::vector<Vec<D>> rod_centres(const Box<D>& box, const Particles<D>& p) {
+// Centre of mass of every rod from its spheres taken whole (unwrapped_rod_positions), so a rod
+// that straddles a periodic boundary is not averaged across the box.
+template <int D> std::vector<Vec<D>> rod_centres(const Particles<D>& p, const std::vector<Vec<D>>& whole) {
   std::int32_t rods = 0;
   for (std::int32_t rod : p.rod) rods = std::max(rods, rod + 1);
-  std::vector<Vec<D>> anchor(static_cast<std::size_t>(rods), Vec<D>::Zero());
   std::vector<Vec<D>> moment(static_cast<std::size_t>(rods), Vec<D>::Zero());
   std::vector<double> mass(static_cast<std::size_t>(rods), 0.0);
-  const MinimumImage<D> image(box);
   for (std::size_t i = 0; i < p.size(); ++i) {
     if (p.rod[i] == no_rod) continue;
     const auto r = static_cast<std::size_t>(p.rod[i]);
-    if (mass[r] == 0.0) anchor[r] = p.position[i];
-    moment[r] += p.mass[i] * (anchor[r] + image(Vec<D>(p.position[i] - anchor[r])));
+    moment[r] += p.mass[i] * whole[i];
     mass[r] += p.mass[i];
   }
   for (std::size_t r = 0; r < moment.size(); ++r) {
@@ -44,9 +43,20 @@ template <int D> void System<D>::deform_periodic_box(const Vec<D>& strain) {
     }
   }
   Particles<D>& p = state_.particles;
+  const double listed_reach = 2.0 * p.largest_radius() + search_.interaction_range_m + search_.skin_m;
+  for (int a = 0; a < D; ++a) {
+    const double length = box.length_m()[a] * (1.0 + strain[a]);
+    if (box.periodic[static_cast<std::size_t>(a)] && length < 2.0 * listed_reach) {
+      // Refused before anything moves: the neighbour search cannot tell images apart below this.
+      throw std::invalid_argument("box deformation: axis " + std::to_string(a) + " would shrink to " +
+                                  number_text(length) + " m, below two cut-offs (" + number_text(2.0 * listed_reach) +
+                                  " m)");
+    }
+  }
   const Vec<D> centre = 0.5 * (box.lower_m + box.upper_m);
   const MinimumImage<D> old_image(box);
-  const std::vector<Vec<D>> rod_centre = rod_centres(box, p);
+  const std::vector<Vec<D>> whole = unwrapped_rod_positions(box, p);
+  const std::vector<Vec<D>> rod_centre = rod_centres(p, whole);
   const Vec<D> half_length = 0.5 * box.length_m().cwiseProduct(Vec<D>::Ones() + strain);
   box.lower_m = centre - half_length;
   box.upper_m = centre + half_length;
@@ -56,11 +66,10 @@ template <int D> void System<D>::deform_periodic_box(const Vec<D>& strain) {
     if (p.rod[i] == no_rod) {
       p.position[i] += strain.cwiseProduct(p.position[i] - centre);
     } else {
-      // The sphere's image beside its rod's centre, carried with the rod.
+      // The rod taken whole, carried with the field at its centre.
       const Vec<D>& body = rod_centre[static_cast<std::size_t>(p.rod[i])];
-      const Vec<D> offset = old_image(Vec<D>(p.position[i] - body));
-      body_extent = std::max(body_extent, offset.norm());
-      p.position[i] = body + offset + strain.cwiseProduct(body - centre);
+      body_extent = std::max(body_extent, (whole[i] - body).norm());
+      p.position[i] = whole[i] + strain.cwiseProduct(body - centre);
     }
     wrap_into_box(box, p.position[i]);
     // The drift check measures the motion relative to the field: it keeps what it had measured.
@@ -68,7 +77,6 @@ template <int D> void System<D>::deform_periodic_box(const Vec<D>& strain) {
   }
   // Rods move with the field at their centres, so two spheres' separation changes by |strain| times
   // their separation plus the two offsets from their rods' centres at most.
-  const double listed_reach = 2.0 * p.largest_radius() + search_.interaction_range_m + search_.skin_m;
   affine_stretch_m_ += strain.cwiseAbs().maxCoeff() * (listed_reach + 2.0 * body_extent);
 }
 

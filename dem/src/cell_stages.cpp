@@ -85,7 +85,13 @@ CellReport compress_cell_vertically(System<3>& system, const CellOedometerSettin
   require_positive_count(settings.sample_interval_steps, stage, "sample interval");
   system.set_background_damping(settings.background_damping_kg_s);
   const double rate_dt = settings.strain_rate_1_s * system.time_step_s();
-  const auto steps = static_cast<std::uint64_t>(std::ceil(-std::log1p(-settings.vertical_strain) / rate_dt));
+  const double needed = std::ceil(-std::log1p(-settings.vertical_strain) / rate_dt);
+  if (!(needed <= static_cast<double>(settings.max_steps))) {
+    throw std::invalid_argument(std::string(stage) + ": a vertical strain of " + number_text(settings.vertical_strain) +
+                                " at " + number_text(settings.strain_rate_1_s) + " / s takes " + number_text(needed) +
+                                " steps, more than max_steps = " + std::to_string(settings.max_steps));
+  }
+  const auto steps = static_cast<std::uint64_t>(needed);
   const Vec<3> increment(0.0, 0.0, std::expm1(-rate_dt));
   ProgressMeter meter(progress);
   for (std::uint64_t s = 1; s <= steps; ++s) {

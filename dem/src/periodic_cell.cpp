@@ -51,7 +51,11 @@ void check(const SphereCellSettings& s) {
   require_positive(s.void_ratio, "void ratio", "");
   if (s.smallest_radius_m != 0.0) {
     require_positive(s.smallest_radius_m, "smallest radius", "m");
-    require_positive(s.fuller_exponent, "Fuller exponent", "");
+    if (!(s.fuller_exponent > 0.0 && s.fuller_exponent < 3.0)) {
+      // At 3 and above the number of spheres no longer falls with the size: not a grading.
+      throw std::invalid_argument("cell generation: Fuller exponent " + number_text(s.fuller_exponent) +
+                                  " must lie in (0, 3)");
+    }
     if (!(s.smallest_radius_m < s.radius_m)) {
       throw std::invalid_argument("cell generation: smallest radius " + number_text(s.smallest_radius_m) +
                                   " m must be below the radius " + number_text(s.radius_m) + " m");

@@ -1,5 +1,7 @@
 #include "benderlab/dem/rods.hpp"
 
+#include "benderlab/dem/neighbour_list.hpp"
+
 #include "number_text.hpp"
 
 #include <algorithm>
@@ -45,7 +47,19 @@ void add_rod(const RodSpec<D>& rod, Particles<D>& particles, std::vector<Bond>& 
   }
 }
 
+template <int D>
+std::vector<Vec<D>> unwrapped_rod_positions(const Box<D>& box, const Particles<D>& p) {
+  std::vector<Vec<D>> x = p.position;
+  const MinimumImage<D> image(box);
+  for (std::size_t i = 1; i < p.size(); ++i) {
+    if (p.rod[i] != no_rod && p.rod[i] == p.rod[i - 1]) x[i] = x[i - 1] + image(Vec<D>(p.position[i] - p.position[i - 1]));
+  }
+  return x;
+}
+
 template void add_rod(const RodSpec<2>&, Particles<2>&, std::vector<Bond>&);
 template void add_rod(const RodSpec<3>&, Particles<3>&, std::vector<Bond>&);
+template std::vector<Vec<2>> unwrapped_rod_positions(const Box<2>&, const Particles<2>&);
+template std::vector<Vec<3>> unwrapped_rod_positions(const Box<3>&, const Particles<3>&);
 
 } // namespace benderlab::dem

@@ -112,16 +112,7 @@ double box_area_m2(const System<2>& system) { return box_width_m(system) * box_h
 double specimen_void_ratio(const System<2>& specimen) {
   if (has_side_walls(specimen)) return void_ratio(specimen.particles(), box_area_m2(specimen));
   Particles<2> whole = specimen.particles();
-  const MinimumImage<2> image(specimen.box());
-  std::vector<Vec<2>> first_of_rod;
-  for (std::size_t i = 0; i < whole.size(); ++i) {
-    const std::int32_t rod = whole.rod[i];
-    if (rod == no_rod) continue;
-    const auto r = static_cast<std::size_t>(rod);
-    if (r >= first_of_rod.size()) first_of_rod.resize(r + 1, Vec<2>::Constant(std::nan("")));
-    if (std::isnan(first_of_rod[r].x())) first_of_rod[r] = whole.position[i];
-    whole.position[i] = first_of_rod[r] + image(Vec<2>(whole.position[i] - first_of_rod[r]));
-  }
+  whole.position = unwrapped_rod_positions(specimen.box(), whole);
   return void_ratio(whole, box_area_m2(specimen));
 }
 

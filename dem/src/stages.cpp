@@ -219,7 +219,8 @@ StageReport move_top_wall_to_stress(System<2>& system, const OneDimensionalSetti
                        "the top wall has touched nothing for " + std::to_string(free_steps) +
                            " steps; the bottom wall still carries " + number_text(bottom_stress_pa(system)) +
                            " Pa, above the target " + number_text(target) +
-                           " Pa (the specimen is held by the side walls)");
+                           (has_side_walls(system) ? " Pa (the specimen is held by the side walls)"
+                                                           : " Pa (the specimen has come apart from the top wall)"));
     }
     if (steps % settings.progress_interval_steps == 0) meter.report((stress - start) / (target - start));
   }

@@ -19,6 +19,7 @@ dem::SphereCellSettings read_cell(StrictTable& t) {
                                     number_text(c.smallest_radius_m));
   }
   c.fuller_exponent = positive_or(t, "fuller_exponent", c.fuller_exponent);
+  if (!(c.fuller_exponent < 3.0)) t.fail("fuller_exponent", "must lie in (0, 3), found " + number_text(c.fuller_exponent));
   c.density_kg_m3 = positive_or(t, "density_kg_m3", c.density_kg_m3);
   if (const auto q = t.optional_integer("charge")) {
     if (*q < -1 || *q > 1) t.fail("charge", "must be -1, 0 or 1, found " + std::to_string(*q));
@@ -41,12 +42,13 @@ dem::CellIsotropicSettings read_isotropic(StrictTable& t) {
 }
 
 dem::CellOedometerSettings read_oedometer(StrictTable& t) {
-  t.take_only({"strain_rate_1_s", "vertical_strain", "background_damping_kg_s"});
+  t.take_only({"strain_rate_1_s", "vertical_strain", "background_damping_kg_s", "max_steps"});
   dem::CellOedometerSettings s;
   s.strain_rate_1_s = positive_or(t, "strain_rate_1_s", s.strain_rate_1_s);
   s.vertical_strain = positive_or(t, "vertical_strain", s.vertical_strain);
   if (!(s.vertical_strain < 1.0)) t.fail("vertical_strain", "must be below 1, found " + number_text(s.vertical_strain));
   s.background_damping_kg_s = non_negative_or(t, "background_damping_kg_s", s.background_damping_kg_s);
+  s.max_steps = optional_count(t, "max_steps", s.max_steps);
   return s;
 }
 

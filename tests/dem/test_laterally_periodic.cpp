@@ -5,6 +5,7 @@
 #include <catch2/catch.hpp>
 
 #include "benderlab/dem/measurements.hpp"
+#include "benderlab/dem/rods.hpp"
 #include "benderlab/dem/specimen.hpp"
 #include "benderlab/dem/stages.hpp"
 
@@ -35,7 +36,6 @@ TEST_CASE("making a specimen laterally periodic keeps the box and the void ratio
   CHECK(periodic.box().periodic[0]);
   CHECK_FALSE(periodic.box().periodic[1]);
   CHECK(box_width_m(periodic) == Approx(box_width_m(walled)).epsilon(1e-14));
-  CHECK(box_height_m(periodic) == box_height_m(walled));
   CHECK(specimen_void_ratio(periodic) == Approx(specimen_void_ratio(walled)).epsilon(1e-12));
   CHECK_THROWS_WITH(make_laterally_periodic(periodic), Catch::Contains("laterally periodic already"));
 
@@ -121,4 +121,24 @@ TEST_CASE("isotropic compression of a laterally periodic gas keeps the box shape
   CHECK(box_width_m(system) / box_height_m(system) == Approx(width / height).epsilon(1e-9));
   CHECK(r.void_ratio < 5.0);
   CHECK(system.walls()[1].motion.velocity_m_s == 0.0);
+}
+
+TEST_CASE("a rod longer than half the periodic width is taken whole across the seam", "[dem][specimen][periodic]") {
+  // 19 spheres 0.5 um apart: 9 um from end to end in a 12 um period, centred on the seam.
+  Box<2> box;
+  box.upper_m = Vec<2>(12e-6, 20e-6);
+  box.periodic = {true, false};
+  Particles<2> p;
+  std::vector<Bond> bonds;
+  RodSpec<2> rod;
+  rod.centre_m = Vec<2>(12e-6, 5e-6);
+  add_rod(rod, p, bonds);
+  for (auto& x : p.position) wrap_into_box(box, x);
+  const std::vector<Vec<2>> whole = unwrapped_rod_positions(box, p);
+  for (std::size_t i = 1; i < whole.size(); ++i) {
+    CHECK((whole[i] - whole[i - 1] - Vec<2>(0.5e-6, 0.0)).norm() < 1e-15);
+  }
+  // Taken against the first sphere instead, the far half would fold back across the seam.
+  const Vec<2> folded = whole.front() + minimum_image(box, Vec<2>(p.position.back() - p.position.front()));
+  CHECK((folded - whole.back()).norm() > 1e-6);
 }

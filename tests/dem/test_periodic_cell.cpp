@@ -138,6 +138,8 @@ TEST_CASE("box deformation refuses walls' axes and impossible strains", "[dem][c
                     Catch::Contains("axis 2") && Catch::Contains("only periodic axes"));
   CHECK_THROWS_WITH(system.deform_periodic_box(Vec<3>(-1.0, 0.0, 0.0)), Catch::Contains("> -1"));
   CHECK_THROWS_AS(system.deform_periodic_box(Vec<3>(NAN, 0.0, 0.0)), std::invalid_argument);
+  // 6 m -> 4.2 m: below two cut-offs of 2.2 m, which the neighbour search needs.
+  CHECK_THROWS_WITH(system.deform_periodic_box(Vec<3>(-0.3, 0.0, 0.0)), Catch::Contains("below two cut-offs"));
   CHECK(system.box().length_m().x() == Approx(6.0)); // nothing changed
 }
 
@@ -211,6 +213,9 @@ TEST_CASE("the gas of spheres: void ratio, gaps, seed and a Fuller grading", "[d
     const double expected = (std::sqrt(d) - std::sqrt(0.2)) / (1.0 - std::sqrt(0.2));
     CHECK(finer / total == Approx(expected).margin(0.04));
   }
+  gas.fuller_exponent = 3.0; // the number of spheres would no longer fall with the size
+  CHECK_THROWS_WITH(generate_sphere_cell(p, gas), Catch::Contains("Fuller exponent 3 must lie in (0, 3)"));
+  gas.fuller_exponent = 0.5;
   gas.smallest_radius_m = 1.5;
   CHECK_THROWS_WITH(generate_sphere_cell(p, gas), Catch::Contains("smallest radius 1.5 m must be below"));
 }

@@ -6,8 +6,9 @@
 //
 // Stresses come from the particle-in-volume average over the cell (measurements.hpp
 // average_stress, compression positive); the void ratio is the cell volume over the spheres'
-// volume, minus one (overlaps are counted twice: at overlaps of 0.5 % of R this is below 1e-4 of
-// the solid volume).
+// volume, minus one (contact overlaps are counted twice: the lens volumes sum to about
+// pi R E_spring / kn, 3e-5 of the solid volume of the Appendix B cell at its 16,000 J transition
+// and 5e-3 at 2.5e6 J, where e reads about 0.007 low; at equal spring energy the bias is equal).
 #include "benderlab/dem/interaction_parameters.hpp"
 #include "benderlab/dem/stages.hpp"
 #include "benderlab/dem/system.hpp"
@@ -78,6 +79,7 @@ struct CellOedometerSettings {
   double vertical_strain = 0.1;            // total: the height ends at (1 - this) x its start
   double background_damping_kg_s = 0.0;
   std::uint64_t sample_interval_steps = 1000;
+  std::uint64_t max_steps = 50'000'000;    // the strain must be reached within it
 };
 
 // Called with the system between steps, for recording a time series.
@@ -95,7 +97,8 @@ CellReport relax_cell(System<3>& system, const RelaxationSettings& settings, con
                       const CellSampler& sample = {});
 
 // The height (z) shrinks at the strain rate, the sides held, until the vertical strain is reached
-// (1-D compression); `sample` is called every sample_interval_steps and at the end.
+// (1-D compression); `sample` is called every sample_interval_steps and at the end. Throws
+// std::invalid_argument, before any step, when that takes more than max_steps.
 CellReport compress_cell_vertically(System<3>& system, const CellOedometerSettings& settings,
                                     const StageProgress& progress = {}, const CellSampler& sample = {});
 

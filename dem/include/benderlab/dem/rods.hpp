@@ -3,6 +3,7 @@
 // radius on a straight line, neighbours overlapping by the bond rest overlap, so a rod of 19 spheres
 // overlapping by R is 20 R long and 2 R thick.
 #include "benderlab/dem/bond.hpp"
+#include "benderlab/dem/box.hpp"
 #include "benderlab/dem/particles.hpp"
 
 #include <vector>
@@ -28,5 +29,12 @@ template <int D> struct RodSpec {
 // std::invalid_argument for a count below 1, an overlap outside [0, 2R) or a non-unit axis.
 template <int D>
 void add_rod(const RodSpec<D>& rod, Particles<D>& particles, std::vector<Bond>& bonds);
+
+// The sphere positions with every rod whole on periodic axes: each sphere of a rod is taken at
+// its image nearest the sphere before it in the rod (spheres of a rod are numbered along it, as
+// add_rod makes them), so a rod of any length that straddles the seam comes out in one piece;
+// lone spheres stay where they are.
+template <int D>
+std::vector<Vec<D>> unwrapped_rod_positions(const Box<D>& box, const Particles<D>& particles);
 
 } // namespace benderlab::dem

@@ -52,8 +52,8 @@ double box_height_m(const System<2>& system);
 double box_area_m2(const System<2>& system);
 
 // Void ratio of the specimen (measurements.hpp void_ratio over box_area_m2); in a laterally
-// periodic one each rod is taken whole, at the images of its spheres nearest its first sphere,
-// so a bond across the seam is not counted as two separate discs. (Contacts between rods across
+// periodic one each rod is taken whole (rods.hpp unwrapped_rod_positions), so a bond across the
+// seam is not counted as two separate discs. (Contacts between rods across
 // the seam are not subtracted: lenses of about 1e-4 of a disc at the overlaps reached.)
 double specimen_void_ratio(const System<2>& specimen);
 // Horizontal stress (Pa, compression positive) on a slab `thickness_m` thick: the right wall's,

@@ -99,9 +99,11 @@ public:
   // not stretched. Velocities are left as they are: they stay the motion relative to the affine
   // field, and the contact forces see the deformation through the changed separations only (a
   // choice that is exact in the limit of slow deformation; see the doc). Throws
-  // std::invalid_argument for a non-finite strain, one <= -1, or one on an axis that is not
-  // periodic. The neighbour list is rebuilt when the deformation, added to the drift, could have
-  // brought an unlisted pair within range.
+  // std::invalid_argument, changing nothing, for a non-finite strain, one <= -1, one on an axis
+  // that is not periodic, or one that would make a periodic axis shorter than two neighbour
+  // cut-offs. The neighbour list is rebuilt at the next step() when the deformation, added to the
+  // drift, could have brought an unlisted pair within range (measurements before that step use
+  // the current list, which holds every pair within the skin of the last rebuild).
   void deform_periodic_box(const Vec<D>& strain);
 
 private:
