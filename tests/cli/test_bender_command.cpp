@@ -25,6 +25,13 @@ std::string exact(double v) {
   return s.str();
 }
 
+// The 20 kPa hold point of the reduced compression scene, compressed into `scratch`.
+std::filesystem::path reduced_hold_point(const ScratchFolder& scratch) {
+  const std::string scene = std::string(BENDERLAB_SOURCE_DIR) + "/experiments/compression/reduced_water_ph4.toml";
+  REQUIRE(run_cli("compress " + in_quotes(scene) + " --output " + in_quotes(scratch / "compress")).exit_code == 0);
+  return scratch / "compress" / "snapshot_hold_20kPa.h5";
+}
+
 } // namespace
 
 TEST_CASE("run on the hexagonal lattice gives the analytic Vs and a CSV that analyse reads", "[cli][bender]") {
@@ -57,9 +64,7 @@ TEST_CASE("run on the hexagonal lattice gives the analytic Vs and a CSV that ana
 
 TEST_CASE("bender tests a compression hold point and reports every method", "[cli][bender]") {
   const ScratchFolder scratch("bender_hold");
-  const std::string scene = std::string(BENDERLAB_SOURCE_DIR) + "/experiments/compression/reduced_water_ph4.toml";
-  REQUIRE(run_cli("compress " + in_quotes(scene) + " --output " + in_quotes(scratch / "compress")).exit_code == 0);
-  const auto snapshot = scratch / "compress" / "snapshot_hold_20kPa.h5";
+  const auto snapshot = reduced_hold_point(scratch);
   // Two threads where the snapshot says one: the option replaces the snapshot's setting.
   const CliResult r = run_cli("bender " + in_quotes(snapshot) + " --layers 2 --permittivity 80 --threads 2 --json --output " +
                               in_quotes(scratch / "test"));
@@ -94,9 +99,7 @@ TEST_CASE("bender tests a compression hold point and reports every method", "[cl
 
 TEST_CASE("bender on a laterally periodic specimen adds the static shear probe", "[cli][bender]") {
   const ScratchFolder scratch("bender_periodic");
-  const std::string scene = std::string(BENDERLAB_SOURCE_DIR) + "/experiments/compression/reduced_water_ph4.toml";
-  REQUIRE(run_cli("compress " + in_quotes(scene) + " --output " + in_quotes(scratch / "compress")).exit_code == 0);
-  const auto snapshot = scratch / "compress" / "snapshot_hold_20kPa.h5";
+  const auto snapshot = reduced_hold_point(scratch);
   const CliResult r = run_cli("bender " + in_quotes(snapshot) + " --laterally-periodic --json --output " +
                               in_quotes(scratch / "test"));
   INFO(r.err);
