@@ -88,7 +88,7 @@ VirtualTestSpec specimen_test_spec(const std::string& title, const dem::System<2
   if (dem::has_side_walls(specimen)) {
     spec.notes.push_back("no static shear probe: between fixed side walls a simple shear pushes the rods into the walls "
                          "(measured 1695 MPa on the built-in specimen, 3.7x the Voigt bound): test a laterally "
-                         "periodic specimen (--laterally-periodic) for it");
+                         "periodic specimen for it (benderlab bender SNAPSHOT --laterally-periodic)");
   } else {
     // The held layers are the driven rods and the rods touching the top wall, whole.
     const auto top_rods = waves::rods_near_wall(specimen, dem::BoxWall::top, settings.transmitter_gap_m);
