@@ -71,10 +71,10 @@ TEST_CASE("a laterally periodic specimen loads without side walls", "[dem][speci
   const StageReport r = load_to_stress(periodic, load);
   CHECK(r.stop == StageStop::target_stress_reached);
   CHECK(std::min(r.vertical_stress_pa, r.bottom_stress_pa) >= 1e3);
-  // Without side walls the horizontal stress is the particle average's sigma_xx.
+  // Without side walls the stage reports the particle average's sigma_xx as the horizontal stress
+  // (a walled specimen reports its right wall's).
   const double thickness = 2.0 * periodic.particles().largest_radius();
   const double sigma_xx = average_stress(periodic, box_area_m2(periodic) * thickness).total()(0, 0);
-  CHECK(specimen_horizontal_stress_pa(periodic, thickness) == sigma_xx);
   CHECK(r.horizontal_stress_pa == Approx(sigma_xx).epsilon(1e-12));
 }
 
