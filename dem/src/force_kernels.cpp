@@ -113,20 +113,48 @@ void pair_kernel(const PairLoop<D>& loop, ForceSink<D> sink) {
   }
 }
 
+// Bonds: the contact law with the constant pull, for the bonds of `which` in their order.
 template <int D, bool Periodic, bool Tangential, bool Rolling>
-PairKernel<D> with_charges(bool charges) {
-  return charges ? &pair_kernel<D, Periodic, Tangential, Rolling, true>
-                 : &pair_kernel<D, Periodic, Tangential, Rolling, false>;
+std::optional<std::size_t> bond_kernel(const BondLoop<D>& loop, ForceSink<D> sink) {
+  const Particles<D>& p = *loop.particles;
+  const ContactParameters contact = loop.parameters->sphere_contact;
+  const double pull = -contact.normal_stiffness_n_m * loop.parameters->bond_rest_overlap_m;
+  const MinimumImage<D> image(*loop.box);
+  const Vec<D>* const position = p.position.data();
+  const Vec<D>* const velocity = p.velocity.data();
+  const Spin<D>* const spin = p.angular_velocity.data();
+  const double* const radius = p.radius.data();
+  const Bond* const bonds = loop.bonds->data();
+  for (const std::uint32_t b : *loop.which) {
+    const std::uint32_t i = bonds[b].first;
+    const std::uint32_t j = bonds[b].second;
+    Vec<D> d = position[i] - position[j];
+    if constexpr (Periodic) d = image(d);
+    const double distance = d.norm();
+    if (!(distance < radius[i] + radius[j])) return b;
+    const ContactPoint<D> c =
+        sphere_contact_point<D>(d, distance, radius[i], radius[j], velocity[i], velocity[j], spin[i], spin[j]);
+    const ContactResponse<D> r = contact_response<D, Tangential, Rolling>(
+        c, contact, pull, loop.dt_s, Tangential ? &loop.tangential_spring_m[b] : nullptr,
+        Rolling ? &loop.rolling_spring_m[b] : nullptr);
+    sink.force[i] += r.force_on_i;
+    sink.force[j] -= r.force_on_i;
+    if constexpr (Tangential || Rolling) {
+      sink.torque[i] += r.torque_on_i;
+      sink.torque[j] += r.torque_on_j;
+    }
+  }
+  return std::nullopt;
 }
 
-template <int D, bool Periodic, bool Tangential>
-PairKernel<D> with_rolling(const ContactFeatures& f) {
-  return f.rolling ? with_charges<D, Periodic, Tangential, true>(f.charges)
-                   : with_charges<D, Periodic, Tangential, false>(f.charges);
+// The instance of a kernel compiled for run-time switches: `pick` is a template lambda that takes
+// them, in order, as compile-time booleans.
+template <bool... Chosen, typename Pick> auto compiled_for(Pick pick) {
+  return pick.template operator()<Chosen...>();
 }
-
-template <int D, bool Periodic> PairKernel<D> with_tangential(const ContactFeatures& f) {
-  return f.tangential ? with_rolling<D, Periodic, true>(f) : with_rolling<D, Periodic, false>(f);
+template <bool... Chosen, typename Pick, typename... Switches>
+auto compiled_for(Pick pick, bool next, Switches... rest) {
+  return next ? compiled_for<Chosen..., true>(pick, rest...) : compiled_for<Chosen..., false>(pick, rest...);
 }
 
 // A history spring of contact k, or none when the law does not use it.
@@ -137,35 +165,18 @@ template <int D> Vec<D>* spring_of(std::vector<Vec<D>>& springs, std::size_t k) 
 } // namespace
 
 template <int D> PairKernel<D> select_pair_kernel(bool periodic, const ContactFeatures& features) {
-  return periodic ? with_tangential<D, true>(features) : with_tangential<D, false>(features);
+  return compiled_for(
+      []<bool Periodic, bool Tangential, bool Rolling, bool Charges>() {
+        return &pair_kernel<D, Periodic, Tangential, Rolling, Charges>;
+      },
+      periodic, features.tangential, features.rolling, features.charges);
 }
 
-template <int D>
-std::optional<std::size_t> add_bond_forces(const Box<D>& box, const Particles<D>& p,
-                                           const InteractionParameters& parameters,
-                                           const ContactFeatures& features, const std::vector<Bond>& bonds,
-                                           const std::vector<std::uint32_t>& which,
-                                           std::vector<Vec<D>>& tangential, std::vector<Vec<D>>& rolling,
-                                           double dt_s, ForceSink<D> sink) {
-  const ContactParameters& contact = parameters.sphere_contact;
-  const double pull = -contact.normal_stiffness_n_m * parameters.bond_rest_overlap_m;
-  for (const std::uint32_t b : which) {
-    const std::uint32_t i = bonds[b].first;
-    const std::uint32_t j = bonds[b].second;
-    const Vec<D> d = minimum_image(box, Vec<D>(p.position[i] - p.position[j]));
-    const double distance = d.norm();
-    if (!(distance < p.radius[i] + p.radius[j])) return b;
-    const ContactPoint<D> c = sphere_contact_point<D>(d, distance, p.radius[i], p.radius[j], p.velocity[i],
-                                                      p.velocity[j], p.angular_velocity[i],
-                                                      p.angular_velocity[j]);
-    const ContactResponse<D> r =
-        contact_response_for(features, c, contact, pull, dt_s, spring_of(tangential, b), spring_of(rolling, b));
-    sink.force[i] += r.force_on_i;
-    sink.force[j] -= r.force_on_i;
-    sink.torque[i] += r.torque_on_i;
-    sink.torque[j] += r.torque_on_j;
-  }
-  return std::nullopt;
+template <int D> BondKernel<D> select_bond_kernel(bool periodic, const ContactFeatures& features) {
+  return compiled_for([]<bool Periodic, bool Tangential, bool Rolling>() {
+                        return &bond_kernel<D, Periodic, Tangential, Rolling>;
+                      },
+                      periodic, features.tangential, features.rolling);
 }
 
 template <int D>
@@ -199,14 +210,8 @@ void add_wall_forces(const Particles<D>& p, const ContactParameters& contact,
 
 template PairKernel<2> select_pair_kernel<2>(bool, const ContactFeatures&);
 template PairKernel<3> select_pair_kernel<3>(bool, const ContactFeatures&);
-template std::optional<std::size_t> add_bond_forces(const Box<2>&, const Particles<2>&,
-                                                    const InteractionParameters&, const ContactFeatures&,
-                                                    const std::vector<Bond>&, const std::vector<std::uint32_t>&, std::vector<Vec<2>>&,
-                                                    std::vector<Vec<2>>&, double, ForceSink<2>);
-template std::optional<std::size_t> add_bond_forces(const Box<3>&, const Particles<3>&,
-                                                    const InteractionParameters&, const ContactFeatures&,
-                                                    const std::vector<Bond>&, const std::vector<std::uint32_t>&, std::vector<Vec<3>>&,
-                                                    std::vector<Vec<3>>&, double, ForceSink<3>);
+template BondKernel<2> select_bond_kernel<2>(bool, const ContactFeatures&);
+template BondKernel<3> select_bond_kernel<3>(bool, const ContactFeatures&);
 template void add_wall_forces(const Particles<2>&, const ContactParameters&, const ContactFeatures&, double,
                               std::vector<Wall<2>>&, std::vector<WallContacts<2>>&, double, ForceSink<2>);
 template void add_wall_forces(const Particles<3>&, const ContactParameters&, const ContactFeatures&, double,

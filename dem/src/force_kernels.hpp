@@ -36,14 +36,22 @@ template <int D> using PairKernel = void (*)(const PairLoop<D>&, ForceSink<D>);
 template <int D> PairKernel<D> select_pair_kernel(bool periodic, const ContactFeatures& features);
 
 // Bonds: the contact law plus the constant pull, for the bonds listed in `which` (in that order).
-// Returns the index of the first of them whose spheres no longer overlap (the bond has failed).
-template <int D>
-std::optional<std::size_t> add_bond_forces(const Box<D>& box, const Particles<D>& particles,
-                                           const InteractionParameters& parameters,
-                                           const ContactFeatures& features, const std::vector<Bond>& bonds,
-                                           const std::vector<std::uint32_t>& which,
-                                           std::vector<Vec<D>>& tangential, std::vector<Vec<D>>& rolling,
-                                           double dt_s, ForceSink<D> sink);
+// The kernel returns the index of the first of them whose spheres no longer overlap (the bond has
+// failed).
+template <int D> struct BondLoop {
+  const Box<D>* box;
+  const Particles<D>* particles;
+  const InteractionParameters* parameters;
+  const std::vector<Bond>* bonds;
+  const std::vector<std::uint32_t>* which;
+  Vec<D>* tangential_spring_m; // one per bond
+  Vec<D>* rolling_spring_m;
+  double dt_s;
+};
+
+template <int D> using BondKernel = std::optional<std::size_t> (*)(const BondLoop<D>&, ForceSink<D>);
+
+template <int D> BondKernel<D> select_bond_kernel(bool periodic, const ContactFeatures& features);
 
 template <int D>
 void add_wall_forces(const Particles<D>& particles, const ContactParameters& contact,

@@ -207,6 +207,7 @@ template <int D> void System<D>::compute_forces() {
     std::fill(torque.begin(), torque.end(), zero_spin<D>());
   };
   const PairKernel<D> kernel = select_pair_kernel<D>(state_.box.any_periodic(), sphere_features_);
+  const BondKernel<D> bond_kernel = select_bond_kernel<D>(state_.box.any_periodic(), sphere_features_);
   const auto n = static_cast<std::uint32_t>(p.size());
   const int threads = settings_.threads;
   // Pairs, then bonds, of one thread into one sink; returns a failed bond, if any.
@@ -217,8 +218,9 @@ template <int D> void System<D>::compute_forces() {
       kernel({&state_.box, &p, &state_.parameters, &neighbours_, dt, first, end}, sink);
     }
     if (thread_bonds_[t].empty()) return std::optional<std::size_t>{};
-    return add_bond_forces(state_.box, p, state_.parameters, sphere_features_, state_.bonds, thread_bonds_[t],
-                           state_.bond_tangential_spring_m, state_.bond_rolling_spring_m, dt, sink);
+    return bond_kernel({&state_.box, &p, &state_.parameters, &state_.bonds, &thread_bonds_[t],
+                        state_.bond_tangential_spring_m.data(), state_.bond_rolling_spring_m.data(), dt},
+                       sink);
   };
   std::optional<std::size_t> failed;
   if (threads == 1) {
