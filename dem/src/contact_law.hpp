@@ -40,14 +40,18 @@ template <int D> struct ContactResponse {
   Spin<D> torque_on_j;
 };
 
+// The law is the inner loop of every force kernel: always inlined, since GCC's unit-wide inlining
+// budget otherwise leaves it a call in some kernels (the bond kernel spent 20 % more instructions).
+#define BENDERLAB_INLINE [[gnu::always_inline]] inline
+
 // Removes the normal part of a history spring, so it lies in the current tangent plane.
-template <int D> inline void project_on_tangent_plane(Vec<D>& spring, const Vec<D>& normal) {
+template <int D> BENDERLAB_INLINE void project_on_tangent_plane(Vec<D>& spring, const Vec<D>& normal) {
   spring -= spring.dot(normal) * normal;
 }
 
 // Advances a capped spring-dashpot by one step and returns its force.
 template <int D>
-inline Vec<D> capped_spring(Vec<D>& spring, const Vec<D>& rate, const Vec<D>& normal, double stiffness,
+BENDERLAB_INLINE Vec<D> capped_spring(Vec<D>& spring, const Vec<D>& rate, const Vec<D>& normal, double stiffness,
                             double damping, double cap, double dt) {
   project_on_tangent_plane(spring, normal);
   spring += rate * dt;
@@ -61,7 +65,7 @@ inline Vec<D> capped_spring(Vec<D>& spring, const Vec<D>& rate, const Vec<D>& no
 }
 
 template <int D, bool Tangential, bool Rolling>
-inline ContactResponse<D> contact_response(const ContactPoint<D>& c, const ContactParameters& p,
+BENDERLAB_INLINE ContactResponse<D> contact_response(const ContactPoint<D>& c, const ContactParameters& p,
                                            double extra_normal_force_n, double dt,
                                            Vec<D>* tangential_spring, Vec<D>* rolling_spring) {
   const double normal_speed = c.velocity_m_s.dot(c.normal);
@@ -104,7 +108,7 @@ inline ContactResponse<D> contact_response_for(const ContactFeatures& f, const C
 
 // The Coulombian ramp (eq. 3.4): magnitude kCoul * clamp(delta + delta*, 0, delta*), signed by the
 // product of the charges (+1 like charges: repulsive, -1 unlike: attractive).
-inline double coulomb_force(double overlap_m, double charge_product, double stiffness_n_m,
+BENDERLAB_INLINE double coulomb_force(double overlap_m, double charge_product, double stiffness_n_m,
                             double range_m) {
   const double ramp = std::clamp(overlap_m + range_m, 0.0, range_m);
   return charge_product * stiffness_n_m * ramp;

@@ -7,7 +7,7 @@ namespace benderlab::dem {
 
 // separation = x_i - x_j (minimum image), distance = |separation| > 0.
 template <int D>
-inline ContactPoint<D> sphere_contact_point(const Vec<D>& separation, double distance, double radius_i,
+BENDERLAB_INLINE ContactPoint<D> sphere_contact_point(const Vec<D>& separation, double distance, double radius_i,
                                             double radius_j, const Vec<D>& velocity_i,
                                             const Vec<D>& velocity_j, const Spin<D>& spin_i,
                                             const Spin<D>& spin_j) {
