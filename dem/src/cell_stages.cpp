@@ -66,11 +66,11 @@ CellReport relax_cell(System<3>& system, const RelaxationSettings& settings, con
     if (progress) progress(fraction);
   };
   const RelaxationOutcome outcome = run_relaxation(system, settings, each_check, RelaxedMotion::translation);
-  if (!outcome.relaxed) {
+  if (outcome.stop == StageStop::step_cap) {
     throw std::runtime_error("relaxation: stopped at the cap of " + std::to_string(settings.max_steps) +
                              " steps before its criterion (" + outcome.state + "); raise max_steps or check the settings");
   }
-  return report_of(system, outcome.steps, StageStop::relaxed, outcome.state);
+  return report_of(system, outcome.steps, outcome.stop, outcome.state);
 }
 
 CellReport compress_cell_vertically(System<3>& system, const CellOedometerSettings& settings,

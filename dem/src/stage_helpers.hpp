@@ -54,9 +54,10 @@ inline void check_relaxation_settings(const RelaxationSettings& settings) {
 }
 
 struct RelaxationOutcome {
-  bool relaxed = false;  // false: the step cap came first
+  // relaxed or unloaded (StageStop), or the step cap came first (StageStop::step_cap)
+  StageStop stop = StageStop::step_cap;
   std::uint64_t steps = 0;
-  std::string state;     // the ratio reached and the target
+  std::string state;     // the energies reached and the target
 };
 
 // The kinetic energy the relaxation criterion counts: all of it for rods (a rod's spheres spin
@@ -65,35 +66,59 @@ struct RelaxationOutcome {
 // cell, with 1e-5 J of translation, docs/periodic-cell.md).
 enum class RelaxedMotion { translation_and_spin, translation };
 
-// Runs with the relaxation's drag until kinetic / spring energy falls below the target.
-// Progress estimate: how far log(kinetic / spring) has come from its start towards the target.
+// Runs with the relaxation's drag until kinetic / stored energy falls below the target
+// (StageStop::relaxed), or until the packing has let go of its load and come to rest: stored AND
+// kinetic energy both below the target times the total energy at the start (StageStop::unloaded).
+// The second ending is the one of a repulsive (face-to-face) packing that the isotropic compression
+// pressed together only while the walls moved: once they stop, its rods push each other beyond
+// the Coulombian range and nothing stays loaded, so the ratio of the first ending is a ratio of
+// round-off (measured: 40 all-negative rods, 6.8e-35 J of kinetic over 2.6e-37 J of spring energy,
+// every rod 0.502 um or more from any other, the range being 0.5 um).
+// Progress estimate: how far log(kinetic / stored) has come from its start towards the target.
 template <int D>
 RelaxationOutcome run_relaxation(System<D>& system, const RelaxationSettings& settings, const StageProgress& progress,
                                  RelaxedMotion counted) {
   check_relaxation_settings(settings);
   system.set_background_damping(settings.background_damping_kg_s);
   ProgressMeter meter(progress);
-  const auto ratio_now = [&] {
-    const Energies e = system.energies();
-    const double kinetic = counted == RelaxedMotion::translation ? e.translational_kinetic_j : e.kinetic_j();
-    return kinetic / stored_spring_energy_j(e);
+  const auto stored_j = [&](const Energies& e) {
+    return stored_spring_energy_j(e) + (settings.count_coulomb_energy ? e.coulomb_j : 0.0);
   };
-  const double start = std::log(ratio_now());
-  const double goal = std::log(settings.kinetic_to_elastic);
+  const auto kinetic_j = [&](const Energies& e) {
+    return counted == RelaxedMotion::translation ? e.translational_kinetic_j : e.kinetic_j();
+  };
+  const Energies at_start = system.energies();
+  if (settings.count_coulomb_energy && !(at_start.coulomb_j > 0.0)) {
+    throw std::invalid_argument("relaxation: the Coulombian potential is " + number_text(at_start.coulomb_j) +
+                                " J, not positive (attraction outweighs repulsion): count the springs only");
+  }
+  const double stored_at_start = stored_j(at_start);
+  const double total_at_start = stored_at_start + kinetic_j(at_start);
+  const double tolerance = settings.kinetic_to_elastic;
+  const double start = std::log(kinetic_j(at_start) / stored_at_start);
+  const double goal = std::log(tolerance);
   RelaxationOutcome outcome;
   while (outcome.steps < settings.max_steps) {
     const std::uint64_t chunk = std::min(settings.check_interval_steps, settings.max_steps - outcome.steps);
     system.run(chunk);
     outcome.steps += chunk;
-    const double ratio = ratio_now();
+    const Energies e = system.energies();
+    const double kinetic = kinetic_j(e);
+    const double stored = stored_j(e);
     std::ostringstream state;
-    state << (counted == RelaxedMotion::translation ? "translational " : "") << "kinetic / spring energy " << ratio << ", target below " << settings.kinetic_to_elastic;
-    outcome.state = state.str();
-    if (ratio < settings.kinetic_to_elastic) {
-      outcome.relaxed = true;
-      return outcome;
+    state << (counted == RelaxedMotion::translation ? "translational " : "") << "kinetic / "
+          << (settings.count_coulomb_energy ? "(spring + Coulombian)" : "spring") << " energy " << kinetic / stored
+          << ", target below " << tolerance;
+    if (kinetic < tolerance * stored) {
+      outcome.stop = StageStop::relaxed;
+    } else if (stored < tolerance * stored_at_start && kinetic < tolerance * total_at_start) {
+      state << "; unloaded: stored energy " << stored << " J and kinetic " << kinetic << " J, both below "
+            << tolerance << " x the " << total_at_start << " J at the start";
+      outcome.stop = StageStop::unloaded;
     }
-    meter.report((start - std::log(ratio)) / (start - goal));
+    outcome.state = state.str();
+    if (outcome.stop != StageStop::step_cap) return outcome;
+    meter.report((start - std::log(kinetic / stored)) / (start - goal));
   }
   return outcome;
 }

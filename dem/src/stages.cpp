@@ -169,7 +169,7 @@ StageReport relax(System<2>& system, const RelaxationSettings& settings, const S
   check_relaxation_settings(settings);
   set_wall_speeds(system, 0.0, 0.0);
   const RelaxationOutcome outcome = run_relaxation(system, settings, progress, RelaxedMotion::translation_and_spin);
-  if (outcome.relaxed) return report_of(system, outcome.steps, StageStop::relaxed, outcome.state);
+  if (outcome.stop != StageStop::step_cap) return report_of(system, outcome.steps, outcome.stop, outcome.state);
   throw_at_cap(system, stage, settings.max_steps, outcome.state);
 }
 

@@ -5,6 +5,8 @@
 # mean-field G and the packing measures (tabulate.py) into OUT/chapter4.md and OUT/chapter4.csv.
 # Two fluids run at a time (2 cores). About 20 minutes on this project's 2-core machine.
 #   experiments/chapter4/run_chapter4.sh OUT [path/to/benderlab]
+# FLUIDS="alkaline_water_ph9" runs only those (default: all four); the table covers every fluid
+# whose results are in OUT, so a fluid can be added to an earlier run's OUT.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 out=${1:?usage: run_chapter4.sh OUT [benderlab]}
@@ -35,7 +37,12 @@ one_fluid() {
 }
 
 # A fluid whose preparation fails (a stage reaching its step cap) is reported and left out.
-try_fluid() { one_fluid "$1" || echo "chapter4: $1 FAILED (see $out/$1.log)" >&2; }
+wanted() { [[ -z ${FLUIDS:-} || " $FLUIDS " == *" $1 "* ]]; }
+try_fluid() {
+  wanted "$1" || return 0
+  rm -rf "${out:?}/$1"
+  one_fluid "$1" || echo "chapter4: $1 FAILED (see $out/$1.log)" >&2
+}
 try_fluid air & try_fluid ethanol & wait
 try_fluid water_ph4 & try_fluid alkaline_water_ph9 & wait
 python3 experiments/chapter4/tabulate.py "$out"

@@ -209,7 +209,8 @@ private:
       return;
     }
     case PlannedStage::Kind::relaxation: {
-      dem::relax(system_, scene_.relaxation, stage_callback("relaxation"));
+      const dem::StageReport relaxed = dem::relax(system_, scene_.relaxation, stage_callback("relaxation"));
+      if (relaxed.stop == dem::StageStop::unloaded) result_.notes.push_back("relaxation: " + relaxed.why);
       const std::size_t prepared = recorder_.take(system_, "relaxation");
       result_.initial_void_ratio = result_.records[prepared].void_ratio;
       milestone("preparation", MilestoneKind::preparation, prepared);

@@ -3,7 +3,8 @@
 // specimen of generate_gas (four walls bottom, top, left, right; see specimen.hpp):
 //   1. isotropic compression: top and right walls move in at a constant speed, and the rods get
 //      the matching affine velocity once, at the start; it stops at the fluid-solid transition;
-//   2. relaxation: walls fixed, background dissipation, until kinetic < 1e-5 x elastic energy;
+//   2. relaxation: walls fixed, background dissipation, until kinetic < 1e-5 x elastic energy
+//      (or until nothing stays loaded and the packing is at rest);
 //   3. 1-D loading / unloading: the top wall moves a fixed distance per time step until the
 //      vertical stress reaches a target.
 // Stresses are wall forces per unit area of a slab one sphere diameter (2R, largest sphere) thick;
@@ -24,7 +25,9 @@
 //   `check_interval_steps`.
 // - Relaxation compares the kinetic energy with the energy stored in the springs (normal,
 //   tangential, rolling, bonds); the Coulombian ramp potential is left out because attraction
-//   makes it negative, which would make the ratio meaningless.
+//   makes it negative, which would make the ratio meaningless. A face-to-face (all-repulsive)
+//   packing stores its energy in the repulsion alone (the rods touch only the walls), so its
+//   scenes count the Coulombian potential too (RelaxationSettings::count_coulomb_energy).
 // - Every stage has a step cap; reaching it throws StageError (with the report so far).
 #include "benderlab/dem/system.hpp"
 
@@ -45,7 +48,16 @@ namespace benderlab::dem {
 // isotropic compression with affine_velocity_given set).
 using StageProgress = std::function<void(double fraction_done)>;
 
-enum class StageStop { fluid_solid_transition, relaxed, target_stress_reached, strain_reached, top_wall_free, step_cap };
+// unloaded: a relaxation whose packing let go of its load and came to rest (see relax()).
+enum class StageStop {
+  fluid_solid_transition,
+  relaxed,
+  unloaded,
+  target_stress_reached,
+  strain_reached,
+  top_wall_free,
+  step_cap
+};
 
 struct StageReport {
   std::uint64_t steps = 0;          // time steps this stage ran
@@ -89,6 +101,9 @@ struct IsotropicCompressionSettings {
 struct RelaxationSettings {
   double background_damping_kg_s = 3.16e-9; // Table 3.1
   double kinetic_to_elastic = 1e-5;         // thesis 3.4.1: five orders of magnitude
+  // Count the Coulombian potential as stored energy, for packings held by repulsion; the stage
+  // refuses it when the potential is not positive (attraction outweighs repulsion).
+  bool count_coulomb_energy = false;
   std::uint64_t check_interval_steps = 200;
   std::uint64_t max_steps = 50'000'000;
 };
@@ -123,6 +138,10 @@ inline double controlled_stress_pa(double top_pa, double bottom_pa, bool loading
 StageReport compress_isotropically(System<2>& system, const IsotropicCompressionSettings& settings,
                                    const StageProgress& progress = {});
 
+// Stops when kinetic < kinetic_to_elastic x stored energy (StageStop::relaxed), or when stored and
+// kinetic energy have both fallen below kinetic_to_elastic x the total at the start: the packing
+// let go of its load and is at rest (StageStop::unloaded; a repulsive packing whose rods all end
+// beyond each other's Coulombian range). Throws StageError at the step cap.
 // Progress estimate: how far log(kinetic / elastic) has come from its start towards the target.
 StageReport relax(System<2>& system, const RelaxationSettings& settings, const StageProgress& progress = {});
 
