@@ -133,11 +133,13 @@ std::string run_text(const CellRun& run) {
   const dem::CellState& end = r.oedometer.state;
   return fmt::format("{}: {} spheres, dt {:.4g} s, {:.1f} s\n"
                      "  transition after {} steps: e {:.4f}, {:.2f} contacts per sphere\n"
-                     "  relaxed after {} steps: e {:.4f}, {:.2f} contacts and {:.2f} long-range per sphere, "
+                     "  {} after {} steps: e {:.4f}, {:.2f} contacts and {:.2f} long-range per sphere, "
                      "spring energy {:.5g} J, mean stress {:.5g} Pa\n"
                      "  1-D compression, {}: e {:.4f}, sigma_zz {:.5g} Pa, sigma_xx {:.5g} Pa, spring energy {:.5g} J\n",
                      run.stem, run.scene.cell.sphere_count, r.time_step_s, run.run_time_s, r.isotropic.steps,
-                     r.isotropic.state.void_ratio, r.isotropic.state.contacts_per_sphere, r.relaxation.steps,
+                     r.isotropic.state.void_ratio, r.isotropic.state.contacts_per_sphere,
+                     r.relaxation.stop == dem::StageStop::unloaded ? "relaxed to an unloaded packing" : "relaxed",
+                     r.relaxation.steps,
                      prepared.void_ratio, prepared.contacts_per_sphere, prepared.long_range_per_sphere,
                      prepared.spring_energy_j, prepared.stress_pa.trace() / 3.0, r.oedometer.why, end.void_ratio,
                      end.stress_pa(2, 2), end.stress_pa(0, 0), end.spring_energy_j);

@@ -18,12 +18,15 @@ namespace benderlab::cli {
 std::string relax_for_test(dem::System<2>& specimen) {
   for (std::size_t w = 0; w < specimen.walls().size(); ++w) specimen.wall(w).motion = {};
   dem::RelaxationSettings settings;
-  settings.max_steps = 2'000'000; // a few minutes at most; a packing held by repulsion may never get there
+  settings.max_steps = 2'000'000; // a few minutes at most
+  // A face-to-face (all-negative) specimen stores its energy in the repulsion, not in springs.
+  settings.repulsive_packing = dem::is_repulsive_packing(specimen);
   StageBars bars;
   std::string what;
   try {
     const dem::StageReport r = dem::relax(specimen, settings, [&](double f) { bars.update("relaxation before the test", f); });
-    what = fmt::format("relaxed before the test: {} steps, {}", r.steps, r.why);
+    what = fmt::format("{} before the test: {} steps, {}",
+                       r.stop == dem::StageStop::unloaded ? "relaxed to an unloaded packing" : "relaxed", r.steps, r.why);
   } catch (const dem::StageError& e) {
     what = fmt::format("NOT relaxed before the test (tested as it is): {}", e.what());
   }

@@ -92,8 +92,8 @@ BENDERLAB_INLINE ContactResponse<D> contact_response(const ContactPoint<D>& c, c
   return r;
 }
 
-// The same law with its parts chosen at run time, for bonds, walls and measurements, which are a
-// small share of the work. A spring pointer may be null when its part is off.
+// The same law with its parts chosen at run time, for walls and measurements, which are a small
+// share of the work. A spring pointer may be null when its part is off.
 template <int D>
 inline ContactResponse<D> contact_response_for(const ContactFeatures& f, const ContactPoint<D>& c,
                                                const ContactParameters& p, double extra_normal_force_n, double dt,

@@ -1,6 +1,7 @@
 #pragma once
-// Force loops over sphere pairs, bonds and wall contacts. Each loop is compiled for every
-// combination of the contact-law parts and the run picks one when it starts.
+// Force loops over sphere pairs, bonds and wall contacts. The pair and bond loops are compiled for
+// every combination of the contact-law parts, and each force computation picks its instances; the
+// wall loop, a small share of the work, chooses the parts at run time.
 #include "benderlab/dem/bond.hpp"
 #include "benderlab/dem/box.hpp"
 #include "benderlab/dem/contact_features.hpp"

@@ -1,12 +1,14 @@
 #pragma once
 // What the stages of a specimen (stages.cpp) and of a periodic cell (cell_stages.cpp) share: the
 // checks of their settings, the progress meter and the relaxation loop.
+#include "benderlab/dem/measurements.hpp"
 #include "benderlab/dem/stages.hpp"
 
 #include "number_text.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -67,58 +69,60 @@ struct RelaxationOutcome {
 enum class RelaxedMotion { translation_and_spin, translation };
 
 // Runs with the relaxation's drag until kinetic / stored energy falls below the target
-// (StageStop::relaxed), or until the packing has let go of its load and come to rest: stored AND
-// kinetic energy both below the target times the total energy at the start (StageStop::unloaded).
-// The second ending is the one of a repulsive (face-to-face) packing that the isotropic compression
-// pressed together only while the walls moved: once they stop, its rods push each other beyond
-// the Coulombian range and nothing stays loaded, so the ratio of the first ending is a ratio of
-// round-off (measured: 40 all-negative rods, 6.8e-35 J of kinetic over 2.6e-37 J of spring energy,
-// every rod 0.502 um or more from any other, the range being 0.5 um).
-// Progress estimate: how far log(kinetic / stored) has come from its start towards the target.
+// (StageStop::relaxed). A repulsive packing (settings.repulsive_packing) counts its Coulombian
+// potential as stored energy (>= 0 there), and its stage also ends when no two rods (spheres)
+// interact any more and the packing is at rest (StageStop::unloaded): kinetic energy below the
+// target times one pair's Coulombian energy at contact, kCoul delta*^2 / 2, a scale of the
+// parameters, so that a resumed stage ends where the first would have. That is the ending of a
+// face-to-face packing that the isotropic compression pressed together only while the walls moved:
+// once they stop, its rods push each other beyond the range and nothing stays loaded, so the
+// ratio of the first ending is a ratio of round-off (measured: 40 all-negative rods, 6.8e-35 J
+// of kinetic over 2.6e-37 J of wall-spring energy, every rod 0.502 um or more from any other,
+// the range being 0.5 um).
+// Progress estimate: how far log(kinetic / stored) has come from its first value towards the target.
 template <int D>
 RelaxationOutcome run_relaxation(System<D>& system, const RelaxationSettings& settings, const StageProgress& progress,
                                  RelaxedMotion counted) {
   check_relaxation_settings(settings);
+  if (settings.repulsive_packing && !is_repulsive_packing(system)) {
+    throw std::invalid_argument("relaxation: repulsive_packing needs the Coulombian term on and charges of "
+                                "one sign (all_negative), so that no pair attracts");
+  }
   system.set_background_damping(settings.background_damping_kg_s);
   ProgressMeter meter(progress);
-  const auto stored_j = [&](const Energies& e) {
-    return stored_spring_energy_j(e) + (settings.count_coulomb_energy ? e.coulomb_j : 0.0);
-  };
-  const auto kinetic_j = [&](const Energies& e) {
-    return counted == RelaxedMotion::translation ? e.translational_kinetic_j : e.kinetic_j();
-  };
-  const Energies at_start = system.energies();
-  if (settings.count_coulomb_energy && !(at_start.coulomb_j > 0.0)) {
-    throw std::invalid_argument("relaxation: the Coulombian potential is " + number_text(at_start.coulomb_j) +
-                                " J, not positive (attraction outweighs repulsion): count the springs only");
-  }
-  const double stored_at_start = stored_j(at_start);
-  const double total_at_start = stored_at_start + kinetic_j(at_start);
   const double tolerance = settings.kinetic_to_elastic;
-  const double start = std::log(kinetic_j(at_start) / stored_at_start);
+  const CoulombParameters& coulomb = system.parameters().coulomb;
+  const double at_rest_j = tolerance * 0.5 * coulomb.stiffness_n_m * coulomb.range_m * coulomb.range_m;
+  const auto unloaded = [&] {
+    const Coordination c = coordination(system);
+    return c.mechanical_contacts == 0 && c.long_range_interactions == 0;
+  };
   const double goal = std::log(tolerance);
+  double first = std::numeric_limits<double>::quiet_NaN();
   RelaxationOutcome outcome;
   while (outcome.steps < settings.max_steps) {
     const std::uint64_t chunk = std::min(settings.check_interval_steps, settings.max_steps - outcome.steps);
     system.run(chunk);
     outcome.steps += chunk;
     const Energies e = system.energies();
-    const double kinetic = kinetic_j(e);
-    const double stored = stored_j(e);
+    const double kinetic = counted == RelaxedMotion::translation ? e.translational_kinetic_j : e.kinetic_j();
+    const double stored = stored_spring_energy_j(e) + (settings.repulsive_packing ? e.coulomb_j : 0.0);
     std::ostringstream state;
     state << (counted == RelaxedMotion::translation ? "translational " : "") << "kinetic / "
-          << (settings.count_coulomb_energy ? "(spring + Coulombian)" : "spring") << " energy " << kinetic / stored
+          << (settings.repulsive_packing ? "(spring + Coulombian)" : "spring") << " energy " << kinetic / stored
           << ", target below " << tolerance;
     if (kinetic < tolerance * stored) {
       outcome.stop = StageStop::relaxed;
-    } else if (stored < tolerance * stored_at_start && kinetic < tolerance * total_at_start) {
-      state << "; unloaded: stored energy " << stored << " J and kinetic " << kinetic << " J, both below "
-            << tolerance << " x the " << total_at_start << " J at the start";
+    } else if (settings.repulsive_packing && kinetic < at_rest_j && unloaded()) {
+      state << "; unloaded: no two rods interact, kinetic energy " << kinetic << " J below " << tolerance
+            << " x kCoul delta*^2 / 2 = " << at_rest_j << " J";
       outcome.stop = StageStop::unloaded;
     }
     outcome.state = state.str();
     if (outcome.stop != StageStop::step_cap) return outcome;
-    meter.report((start - std::log(kinetic / stored)) / (start - goal));
+    const double log_ratio = std::log(kinetic / stored);
+    if (!std::isfinite(first)) first = log_ratio;
+    if (std::isfinite(first) && first > goal) meter.report((first - log_ratio) / (first - goal));
   }
   return outcome;
 }

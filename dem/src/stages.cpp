@@ -163,6 +163,16 @@ StageReport compress_isotropically(System<2>& system, const IsotropicCompression
   throw_at_cap(system, stage, settings.max_steps, state.str());
 }
 
+template <int D> bool is_repulsive_packing(const System<D>& system) {
+  const std::vector<std::int8_t>& charge = system.particles().charge;
+  if (!system.sphere_features().charges || charge.empty()) return false;
+  const auto [lowest, highest] = std::minmax_element(charge.begin(), charge.end());
+  return *lowest * *highest >= 0; // int8 products promote to int
+}
+
+template bool is_repulsive_packing(const System<2>&);
+template bool is_repulsive_packing(const System<3>&);
+
 StageReport relax(System<2>& system, const RelaxationSettings& settings, const StageProgress& progress) {
   const char* stage = "relaxation";
   require_specimen_box(system);

@@ -6,7 +6,9 @@
 # leg ends, and e at common stresses for the two rates. A fluid whose run fails (a stage at its
 # step cap) is reported and left out.
 #   experiments/compression/run_reduced_study.sh OUT [path/to/benderlab]     (RODS=40 JOBS=2)
-# SIMULATIONS="simulation_1_air simulation_3_water_ph4" runs only those (default: all four).
+# SIMULATIONS="simulation_1_air simulation_3_water_ph4" runs only those (default: all four and
+# the half-rate run, which is named simulation_3_water_ph4_half_rate); the table covers every run
+# whose results are in OUT, so a simulation can be added to an earlier run's OUT.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 out=${1:?usage: run_reduced_study.sh OUT [benderlab]}
@@ -39,8 +41,11 @@ for source in experiments/compression/simulation_*.toml; do
   reduced_scene "$source" > "$out/$name.toml"
   names+=("$name")
 done
-reduced_scene experiments/compression/simulation_3_water_ph4.toml 0.8e-11 > "$out/simulation_3_water_ph4_half_rate.toml"
-names+=(simulation_3_water_ph4_half_rate)
+half_rate=simulation_3_water_ph4_half_rate
+if [ -z "${SIMULATIONS:-}" ] || [[ " $SIMULATIONS " == *" $half_rate "* ]]; then
+  reduced_scene experiments/compression/simulation_3_water_ph4.toml 0.8e-11 > "$out/$half_rate.toml"
+  names+=("$half_rate")
+fi
 
 running=0
 for name in "${names[@]}"; do

@@ -64,11 +64,11 @@ void read_system_settings(StrictTable& t, dem::SystemSettings& settings) {
 }
 
 dem::RelaxationSettings read_relaxation(StrictTable& t) {
-  t.take_only({"background_damping_kg_s", "kinetic_to_elastic", "count_coulomb_energy", "max_steps"});
+  t.take_only({"background_damping_kg_s", "kinetic_to_elastic", "repulsive_packing", "max_steps"});
   dem::RelaxationSettings s;
   s.background_damping_kg_s = non_negative_or(t, "background_damping_kg_s", s.background_damping_kg_s);
   s.kinetic_to_elastic = positive_or(t, "kinetic_to_elastic", s.kinetic_to_elastic);
-  s.count_coulomb_energy = t.optional_bool("count_coulomb_energy").value_or(s.count_coulomb_energy);
+  s.repulsive_packing = t.optional_bool("repulsive_packing").value_or(s.repulsive_packing);
   s.max_steps = optional_count(t, "max_steps", s.max_steps);
   return s;
 }

@@ -24,7 +24,7 @@ dem::RodCharges read_rod_charges(StrictTable& t, dem::RodCharges fallback);
 void read_system_settings(StrictTable& t, dem::SystemSettings& settings);
 
 // The [relaxation] table of the compression and cell scenes: background_damping_kg_s,
-// kinetic_to_elastic, count_coulomb_energy and max_steps, the rest at dem::RelaxationSettings' defaults.
+// kinetic_to_elastic, repulsive_packing and max_steps, the rest at dem::RelaxationSettings' defaults.
 dem::RelaxationSettings read_relaxation(StrictTable& t);
 
 } // namespace benderlab::experiments

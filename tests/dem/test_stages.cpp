@@ -184,61 +184,68 @@ TEST_CASE("relaxation brings kinetic energy below 1e-5 of the spring energy", "[
 
 TEST_CASE("relaxation of a face-to-face packing counts its Coulombian potential", "[dem][stages]") {
   // All spheres negative (alkaline): the rods repel and barely touch, so the springs hold little
-  // of the stored energy.
+  // of the stored energy. Whichever way the stage ends, its criterion must hold at the end.
   System<2> system = reduced_gas(0.5, RodCharges::all_negative);
   compress_isotropically(system, quick_compression());
   REQUIRE(system.energies().coulomb_j > 0.0);
   RelaxationSettings settings;
-  settings.count_coulomb_energy = true;
+  settings.repulsive_packing = true;
   settings.max_steps = 400'000;
   const StageReport r = relax(system, settings);
-  CHECK(r.stop == StageStop::relaxed);
   CHECK_THAT(r.why, Catch::Contains("kinetic / (spring + Coulombian) energy"));
   const Energies e = system.energies();
   const double springs = e.normal_elastic_j + e.tangential_elastic_j + e.rolling_elastic_j + e.bond_j;
-  CHECK(e.kinetic_j() < 1e-5 * (springs + e.coulomb_j));
+  if (r.stop == StageStop::relaxed) {
+    CHECK(e.kinetic_j() < 1e-5 * (springs + e.coulomb_j));
+  } else {
+    REQUIRE(r.stop == StageStop::unloaded);
+    CHECK(e.coulomb_j == 0.0);
+    CHECK(coordination(system).mechanical_contacts == 0u);
+  }
 }
 
 TEST_CASE("relaxation ends when a repulsive packing lets go of its load and comes to rest", "[dem][stages]") {
   // Two all-negative 7-sphere rods side by side, 0.25 um apart (the range is 0.5 um), at rest: the
   // repulsion pushes them out of range, after which nothing is loaded and the ratio of kinetic to
-  // stored energy means nothing.
+  // stored energy is a ratio of round-off.
   const System<2> gas = reduced_gas(0.5, RodCharges::all_negative, 1.0, 2);
   SceneState<2> state = gas.state();
+  state.forces_current = false; // the spheres move below
   Particles<2>& p = state.particles;
   REQUIRE(p.size() == 14u);
   const double range = state.parameters.coulomb.range_m;
+  const double top = -state.walls[index_of(BoxWall::top)].offset_m;
   for (std::size_t k = 0; k < 7; ++k) {
     p.velocity[k].setZero();
     p.velocity[k + 7].setZero();
     p.position[k + 7] = p.position[k] + Vec<2>(0.0, 2.0 * p.radius[k] + 0.5 * range);
+    REQUIRE(p.position[k + 7].y() + p.radius[k] + range < top);
   }
   System<2> system(state, {});
-  const double start_j = system.energies().total_j();
   REQUIRE(system.energies().coulomb_j > 0.0);
   RelaxationSettings settings;
-  settings.count_coulomb_energy = true;
+  settings.repulsive_packing = true;
   settings.max_steps = 4'000'000;
   const StageReport r = relax(system, settings);
   CHECK(r.stop == StageStop::unloaded);
-  CHECK_THAT(r.why, Catch::Contains("unloaded"));
-  const Energies e = system.energies();
-  CHECK(e.kinetic_j() < 1e-5 * start_j);
-  CHECK(e.coulomb_j < 1e-5 * start_j);
+  CHECK_THAT(r.why, Catch::Contains("unloaded: no two rods interact"));
+  const double pair_at_contact_j = 0.5 * state.parameters.coulomb.stiffness_n_m * range * range;
+  CHECK(system.energies().kinetic_j() < 1e-5 * pair_at_contact_j);
   const Particles<2>& end = system.particles();
   double closest = std::numeric_limits<double>::infinity();
   for (std::size_t a = 0; a < 7; ++a) {
     for (std::size_t b = 7; b < 14; ++b) closest = std::min(closest, (end.position[a] - end.position[b]).norm());
   }
-  CHECK(closest > 2.0 * end.radius[0] + range * (1.0 - 1e-3));
+  CHECK(closest > 2.0 * end.radius[0] + range);
 }
 
-TEST_CASE("relaxation refuses to count a Coulombian potential that is not positive", "[dem][stages]") {
-  System<2> system = reduced_gas(0.0); // kCoul 0: no Coulombian potential at all
-  compress_isotropically(system, quick_compression());
+TEST_CASE("relaxation refuses the repulsive-packing criterion where pairs can attract", "[dem][stages]") {
   RelaxationSettings settings;
-  settings.count_coulomb_energy = true;
-  CHECK_THROWS_WITH(relax(system, settings), Catch::Contains("Coulombian potential is 0 J, not positive"));
+  settings.repulsive_packing = true;
+  System<2> uncharged = reduced_gas(0.0); // kCoul 0: no Coulombian term at all
+  CHECK_THROWS_WITH(relax(uncharged, settings), Catch::Contains("repulsive_packing needs the Coulombian term on"));
+  System<2> edge_to_face = reduced_gas(0.5, RodCharges::ends_positive);
+  CHECK_THROWS_WITH(relax(edge_to_face, settings), Catch::Contains("charges of one sign"));
 }
 
 TEST_CASE("a stage that reaches its step cap says so", "[dem][stages]") {

@@ -92,7 +92,8 @@ CellReport compress_cell_isotropically(System<3>& system, const CellIsotropicSet
                                        const StageProgress& progress = {}, const CellSampler& sample = {});
 
 // The box held, until translational kinetic / spring energy < the target (as stages.hpp relax,
-// without the spin: rattlers that touch nothing keep theirs); `sample` is called at every check. Throws std::runtime_error at the step cap.
+// without the spin: rattlers that touch nothing keep theirs; with settings.repulsive_packing also
+// its unloaded ending); `sample` is called at every check. Throws std::runtime_error at the step cap.
 CellReport relax_cell(System<3>& system, const RelaxationSettings& settings, const StageProgress& progress = {},
                       const CellSampler& sample = {});
 

@@ -4,7 +4,7 @@
 //   1. isotropic compression: top and right walls move in at a constant speed, and the rods get
 //      the matching affine velocity once, at the start; it stops at the fluid-solid transition;
 //   2. relaxation: walls fixed, background dissipation, until kinetic < 1e-5 x elastic energy
-//      (or until nothing stays loaded and the packing is at rest);
+//      (or, for a repulsive packing, until no two rods interact and it is at rest);
 //   3. 1-D loading / unloading: the top wall moves a fixed distance per time step until the
 //      vertical stress reaches a target.
 // Stresses are wall forces per unit area of a slab one sphere diameter (2R, largest sphere) thick;
@@ -27,7 +27,7 @@
 //   tangential, rolling, bonds); the Coulombian ramp potential is left out because attraction
 //   makes it negative, which would make the ratio meaningless. A face-to-face (all-repulsive)
 //   packing stores its energy in the repulsion alone (the rods touch only the walls), so its
-//   scenes count the Coulombian potential too (RelaxationSettings::count_coulomb_energy).
+//   scenes count the Coulombian potential too (RelaxationSettings::repulsive_packing).
 // - Every stage has a step cap; reaching it throws StageError (with the report so far).
 #include "benderlab/dem/system.hpp"
 
@@ -48,7 +48,8 @@ namespace benderlab::dem {
 // isotropic compression with affine_velocity_given set).
 using StageProgress = std::function<void(double fraction_done)>;
 
-// unloaded: a relaxation whose packing let go of its load and came to rest (see relax()).
+// unloaded: the relaxation of a repulsive packing whose rods all ended beyond each other's range
+// and came to rest (see relax()).
 enum class StageStop {
   fluid_solid_transition,
   relaxed,
@@ -101,9 +102,11 @@ struct IsotropicCompressionSettings {
 struct RelaxationSettings {
   double background_damping_kg_s = 3.16e-9; // Table 3.1
   double kinetic_to_elastic = 1e-5;         // thesis 3.4.1: five orders of magnitude
-  // Count the Coulombian potential as stored energy, for packings held by repulsion; the stage
-  // refuses it when the potential is not positive (attraction outweighs repulsion).
-  bool count_coulomb_energy = false;
+  // A packing held apart by repulsion alone (charges of one sign: alkaline, face-to-face): its
+  // stored energy counts the Coulombian potential, and the stage also ends once no two rods
+  // interact and the packing is at rest (StageStop::unloaded; stage_helpers.hpp). Refused for a
+  // packing with the Coulombian term off or charges of both signs.
+  bool repulsive_packing = false;
   std::uint64_t check_interval_steps = 200;
   std::uint64_t max_steps = 50'000'000;
 };
@@ -138,10 +141,14 @@ inline double controlled_stress_pa(double top_pa, double bottom_pa, bool loading
 StageReport compress_isotropically(System<2>& system, const IsotropicCompressionSettings& settings,
                                    const StageProgress& progress = {});
 
-// Stops when kinetic < kinetic_to_elastic x stored energy (StageStop::relaxed), or when stored and
-// kinetic energy have both fallen below kinetic_to_elastic x the total at the start: the packing
-// let go of its load and is at rest (StageStop::unloaded; a repulsive packing whose rods all end
-// beyond each other's Coulombian range). Throws StageError at the step cap.
+// True when the Coulombian term is on and no pair of spheres attracts (charges of one sign): a
+// packing that RelaxationSettings::repulsive_packing suits.
+template <int D> bool is_repulsive_packing(const System<D>& system);
+
+// Stops when kinetic < kinetic_to_elastic x stored energy (StageStop::relaxed), or, for a repulsive
+// packing (settings.repulsive_packing), when no two rods interact and the kinetic energy is below
+// kinetic_to_elastic x kCoul delta*^2 / 2 (StageStop::unloaded: the rods all ended beyond each
+// other's range). Throws StageError at the step cap.
 // Progress estimate: how far log(kinetic / elastic) has come from its start towards the target.
 StageReport relax(System<2>& system, const RelaxationSettings& settings, const StageProgress& progress = {});
 
