@@ -1,7 +1,6 @@
 #pragma once
 // What the stages of a specimen (stages.cpp) and of a periodic cell (cell_stages.cpp) share: the
 // checks of their settings, the progress meter and the relaxation loop.
-#include "benderlab/dem/measurements.hpp"
 #include "benderlab/dem/stages.hpp"
 
 #include "number_text.hpp"
@@ -70,15 +69,17 @@ enum class RelaxedMotion { translation_and_spin, translation };
 
 // Runs with the relaxation's drag until kinetic / stored energy falls below the target
 // (StageStop::relaxed). A repulsive packing (settings.repulsive_packing) counts its Coulombian
-// potential as stored energy (>= 0 there), and its stage also ends when no two rods (spheres)
-// interact any more and the packing is at rest (StageStop::unloaded): kinetic energy below the
+// potential as stored energy (>= 0 there), and its stage also ends once it has let go of its load
+// and is at rest (StageStop::unloaded): stored AND kinetic energy of the whole packing below the
 // target times one pair's Coulombian energy at contact, kCoul delta*^2 / 2, a scale of the
 // parameters, so that a resumed stage ends where the first would have. That is the ending of a
 // face-to-face packing that the isotropic compression pressed together only while the walls moved:
-// once they stop, its rods push each other beyond the range and nothing stays loaded, so the
-// ratio of the first ending is a ratio of round-off (measured: 40 all-negative rods, 6.8e-35 J
-// of kinetic over 2.6e-37 J of wall-spring energy, every rod 0.502 um or more from any other,
-// the range being 0.5 um).
+// once they stop, the repulsion pushes its rods out to the edge of each other's range, where the
+// ratio of the first ending stops falling (both energies fall together; measured, 60 all-negative
+// rods of the Chapter 4 scene: kinetic / stored 1e-2 after 5e6 steps, 417 pairs within range by
+// at most 3.5e-9 m of the 5e-7 m range, the stored energy falling 6 % per 20,000 steps) or becomes
+// a ratio of round-off (40 rods: 6.8e-35 J of kinetic over 2.6e-37 J of wall springs, every rod
+// beyond the others' range).
 // Progress estimate: how far log(kinetic / stored) has come from its first value towards the target.
 template <int D>
 RelaxationOutcome run_relaxation(System<D>& system, const RelaxationSettings& settings, const StageProgress& progress,
@@ -93,10 +94,6 @@ RelaxationOutcome run_relaxation(System<D>& system, const RelaxationSettings& se
   const double tolerance = settings.kinetic_to_elastic;
   const CoulombParameters& coulomb = system.parameters().coulomb;
   const double at_rest_j = tolerance * 0.5 * coulomb.stiffness_n_m * coulomb.range_m * coulomb.range_m;
-  const auto unloaded = [&] {
-    const Coordination c = coordination(system);
-    return c.mechanical_contacts == 0 && c.long_range_interactions == 0;
-  };
   const double goal = std::log(tolerance);
   double first = std::numeric_limits<double>::quiet_NaN();
   RelaxationOutcome outcome;
@@ -113,9 +110,9 @@ RelaxationOutcome run_relaxation(System<D>& system, const RelaxationSettings& se
           << ", target below " << tolerance;
     if (kinetic < tolerance * stored) {
       outcome.stop = StageStop::relaxed;
-    } else if (settings.repulsive_packing && kinetic < at_rest_j && unloaded()) {
-      state << "; unloaded: no two rods interact, kinetic energy " << kinetic << " J below " << tolerance
-            << " x kCoul delta*^2 / 2 = " << at_rest_j << " J";
+    } else if (settings.repulsive_packing && stored < at_rest_j && kinetic < at_rest_j) {
+      state << "; unloaded: stored energy " << stored << " J and kinetic " << kinetic << " J, both below "
+            << tolerance << " x kCoul delta*^2 / 2 = " << at_rest_j << " J";
       outcome.stop = StageStop::unloaded;
     }
     outcome.state = state.str();

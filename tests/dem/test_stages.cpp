@@ -199,8 +199,10 @@ TEST_CASE("relaxation of a face-to-face packing counts its Coulombian potential"
     CHECK(e.kinetic_j() < 1e-5 * (springs + e.coulomb_j));
   } else {
     REQUIRE(r.stop == StageStop::unloaded);
-    CHECK(e.coulomb_j == 0.0);
-    CHECK(coordination(system).mechanical_contacts == 0u);
+    const double pair_at_contact_j = 0.5 * system.parameters().coulomb.stiffness_n_m *
+                                     std::pow(system.parameters().coulomb.range_m, 2);
+    CHECK(springs + e.coulomb_j < 1e-5 * pair_at_contact_j);
+    CHECK(e.kinetic_j() < 1e-5 * pair_at_contact_j);
   }
 }
 
@@ -228,15 +230,19 @@ TEST_CASE("relaxation ends when a repulsive packing lets go of its load and come
   settings.max_steps = 4'000'000;
   const StageReport r = relax(system, settings);
   CHECK(r.stop == StageStop::unloaded);
-  CHECK_THAT(r.why, Catch::Contains("unloaded: no two rods interact"));
+  CHECK_THAT(r.why, Catch::Contains("unloaded: stored energy"));
   const double pair_at_contact_j = 0.5 * state.parameters.coulomb.stiffness_n_m * range * range;
-  CHECK(system.energies().kinetic_j() < 1e-5 * pair_at_contact_j);
+  const Energies e = system.energies();
+  CHECK(e.kinetic_j() < 1e-5 * pair_at_contact_j);
+  CHECK(e.coulomb_j + e.normal_elastic_j + e.bond_j < 1e-5 * pair_at_contact_j);
   const Particles<2>& end = system.particles();
   double closest = std::numeric_limits<double>::infinity();
   for (std::size_t a = 0; a < 7; ++a) {
     for (std::size_t b = 7; b < 14; ++b) closest = std::min(closest, (end.position[a] - end.position[b]).norm());
   }
-  CHECK(closest > 2.0 * end.radius[0] + range);
+  // At the edge of the range: a pair storing below 1e-5 x kCoul delta*^2 / 2 is within range by
+  // less than sqrt(1e-5) delta*.
+  CHECK(closest > 2.0 * end.radius[0] + range * (1.0 - std::sqrt(1e-5)));
 }
 
 TEST_CASE("relaxation refuses the repulsive-packing criterion where pairs can attract", "[dem][stages]") {

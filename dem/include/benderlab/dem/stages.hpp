@@ -4,7 +4,7 @@
 //   1. isotropic compression: top and right walls move in at a constant speed, and the rods get
 //      the matching affine velocity once, at the start; it stops at the fluid-solid transition;
 //   2. relaxation: walls fixed, background dissipation, until kinetic < 1e-5 x elastic energy
-//      (or, for a repulsive packing, until no two rods interact and it is at rest);
+//      (or, for a repulsive packing, until it has let go of its load and is at rest);
 //   3. 1-D loading / unloading: the top wall moves a fixed distance per time step until the
 //      vertical stress reaches a target.
 // Stresses are wall forces per unit area of a slab one sphere diameter (2R, largest sphere) thick;
@@ -48,8 +48,8 @@ namespace benderlab::dem {
 // isotropic compression with affine_velocity_given set).
 using StageProgress = std::function<void(double fraction_done)>;
 
-// unloaded: the relaxation of a repulsive packing whose rods all ended beyond each other's range
-// and came to rest (see relax()).
+// unloaded: the relaxation of a repulsive packing whose rods all ended at or beyond the edge of
+// each other's range and came to rest (see relax()).
 enum class StageStop {
   fluid_solid_transition,
   relaxed,
@@ -103,8 +103,8 @@ struct RelaxationSettings {
   double background_damping_kg_s = 3.16e-9; // Table 3.1
   double kinetic_to_elastic = 1e-5;         // thesis 3.4.1: five orders of magnitude
   // A packing held apart by repulsion alone (charges of one sign: alkaline, face-to-face): its
-  // stored energy counts the Coulombian potential, and the stage also ends once no two rods
-  // interact and the packing is at rest (StageStop::unloaded; stage_helpers.hpp). Refused for a
+  // stored energy counts the Coulombian potential, and the stage also ends once the packing has
+  // let go of its load and is at rest (StageStop::unloaded; stage_helpers.hpp). Refused for a
   // packing with the Coulombian term off or charges of both signs.
   bool repulsive_packing = false;
   std::uint64_t check_interval_steps = 200;
@@ -146,9 +146,10 @@ StageReport compress_isotropically(System<2>& system, const IsotropicCompression
 template <int D> bool is_repulsive_packing(const System<D>& system);
 
 // Stops when kinetic < kinetic_to_elastic x stored energy (StageStop::relaxed), or, for a repulsive
-// packing (settings.repulsive_packing), when no two rods interact and the kinetic energy is below
-// kinetic_to_elastic x kCoul delta*^2 / 2 (StageStop::unloaded: the rods all ended beyond each
-// other's range). Throws StageError at the step cap.
+// packing (settings.repulsive_packing), when stored and kinetic energy are both below
+// kinetic_to_elastic x kCoul delta*^2 / 2, one pair's Coulombian energy at contact
+// (StageStop::unloaded: the rods ended at or beyond the edge of each other's range, at rest).
+// Throws StageError at the step cap.
 // Progress estimate: how far log(kinetic / elastic) has come from its start towards the target.
 StageReport relax(System<2>& system, const RelaxationSettings& settings, const StageProgress& progress = {});
 
