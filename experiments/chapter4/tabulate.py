@@ -47,6 +47,9 @@ def main(out):
     rows = []
     for fluid in ("air", "ethanol", "water_ph4", "alkaline_water_ph9"):
         for f in sorted((out / fluid).glob("bender_*.json")):
+            if f.stat().st_size == 0:  # a test that failed or is still running printed nothing
+                print(f"tabulate: {f} is empty, left out", file=sys.stderr)
+                continue
             rows.append(row(fluid, json.loads(f.read_text())))
     rows.sort(key=lambda r: (r["fluid"], r["vertical_stress_kpa"]))
     # A hold point below the stress the preparation already reached is the same state as the
