@@ -115,6 +115,11 @@ TEST_CASE("a compression scene file gives the settings it names", "[experiments]
   CHECK(s.relaxation.background_damping_kg_s == 2.0e-9);
   CHECK(s.relaxation.kinetic_to_elastic == 1.0e-4);
   CHECK(s.relaxation.max_steps == 2'000'000);
+  // The relaxation of an all-repulsive packing on request (springs only by default).
+  CHECK_FALSE(s.relaxation.repulsive_packing);
+  CHECK(parse(edited("max_steps = 2000000", "max_steps = 2000000\nrepulsive_packing = true")).relaxation.repulsive_packing);
+  CHECK_THROWS_WITH(parse(edited("max_steps = 2000000", "max_steps = 2000000\nrepulsive_packing = \"yes\"")),
+                    Catch::Contains("relaxation.repulsive_packing: expected true or false, found"));
   CHECK(s.oedometer.wall_step_m == 3.0e-11);
   CHECK(s.oedometer.background_damping_kg_s == 4.0e-10);
   CHECK(s.oedometer.max_steps == 3'000'000);
