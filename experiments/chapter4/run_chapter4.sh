@@ -6,7 +6,8 @@
 # Two fluids run at a time (2 cores). About 20 minutes on this project's 2-core machine.
 #   experiments/chapter4/run_chapter4.sh OUT [path/to/benderlab]
 # FLUIDS="alkaline_water_ph9" runs only those (default: all four); the table covers every fluid
-# whose results are in OUT, so a fluid can be added to an earlier run's OUT.
+# whose results are in OUT, so a fluid can be added to an earlier run's OUT. SIZE=300_rods takes
+# the thesis-size scenes FLUID_300_rods.toml instead (fluids without one are left out; use another OUT).
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 out=${1:?usage: run_chapter4.sh OUT [benderlab]}
@@ -21,10 +22,12 @@ permittivity() {
   esac
 }
 
+scene_of() { echo "experiments/chapter4/$1${SIZE:+_$SIZE}.toml"; }
+
 one_fluid() {
   local fluid=$1 dir="$out/$1"
   # (set -e does not act inside a function called from ||: each failure returns by hand)
-  "$benderlab" compress "experiments/chapter4/$fluid.toml" --output "$dir" > "$out/$fluid.compress.txt" \
+  "$benderlab" compress "$(scene_of "$fluid")" --output "$dir" > "$out/$fluid.compress.txt" \
     2> "$out/$fluid.log" || return 1
   for snapshot in "$dir"/snapshot_hold_*kPa.h5 "$dir"/snapshot_load_1_64kPa.h5; do
     [[ -e $snapshot ]] || continue # an unmatched pattern (no such hold)
@@ -37,7 +40,7 @@ one_fluid() {
 }
 
 # A fluid whose preparation fails (a stage reaching its step cap) is reported and left out.
-wanted() { [[ -z ${FLUIDS:-} || " $FLUIDS " == *" $1 "* ]]; }
+wanted() { [[ ( -z ${FLUIDS:-} || " $FLUIDS " == *" $1 "* ) && -e $(scene_of "$1") ]]; }
 try_fluid() {
   wanted "$1" || return 0
   rm -rf "${out:?}/$1"

@@ -1,8 +1,10 @@
 #!/usr/bin/env python3
 """Tabulates the Chapter 4 study (run_chapter4.sh): one row per fluid and stress level from the
-JSON that `benderlab bender --json` printed; writes OUT/chapter4.csv and OUT/chapter4.md."""
+JSON that `benderlab bender --json` printed; writes OUT/chapter4.csv, OUT/chapter4.md and the plot
+of Vs against sigma'z, OUT/chapter4_vs_stress.svg (the thesis' Figures 4.3-4.6 in the same axes)."""
 import csv
 import json
+import math
 import pathlib
 import statistics
 import sys
@@ -42,6 +44,52 @@ def row(fluid, doc):
     }
 
 
+COLOURS = {"air": "#1f77b4", "ethanol": "#2ca02c", "water_ph4": "#d62728", "alkaline_water_ph9": "#9467bd"}
+
+
+def vs_stress_svg(rows):
+    """Vs (first-arrival median) against sigma'z on a log axis, one line per fluid; a test flagged
+    nonlinear (linearity error >= 0.01) is drawn as an open marker."""
+    rows = [r for r in rows if r["vs_first_arrival_m_s"] == r["vs_first_arrival_m_s"]]
+    w, h, left, right, top, bottom = 640, 420, 70, 170, 20, 50
+    lo = math.floor(math.log10(min(r["vertical_stress_kpa"] for r in rows)))
+    hi = math.ceil(math.log10(max(r["vertical_stress_kpa"] for r in rows)))
+    hi = max(hi, lo + 1)
+    top_vs = max(r["vs_first_arrival_m_s"] for r in rows)
+    step = min(m * 10**e for e in range(-2, 6) for m in (1, 2, 5) if m * 10**e * 5 >= top_vs)
+    vmax = step * math.ceil(top_vs * 1.05 / step)
+
+    def x(kpa):
+        return left + (math.log10(kpa) - lo) / (hi - lo) * (w - left - right)
+
+    def y(vs):
+        return h - bottom - vs / vmax * (h - top - bottom)
+
+    svg = [f'<svg xmlns="http://www.w3.org/2000/svg" width="{w}" height="{h}" font-family="sans-serif" font-size="12">',
+           f'<rect width="{w}" height="{h}" fill="white"/>',
+           f'<rect x="{left}" y="{top}" width="{w - left - right}" height="{h - top - bottom}" fill="none" stroke="black"/>']
+    for d in range(lo, hi + 1):
+        svg.append(f'<text x="{x(10**d):.1f}" y="{h - bottom + 16}" text-anchor="middle">{10**d:g}</text>')
+    for k in range(round(vmax / step) + 1):
+        v = step * k
+        svg.append(f'<text x="{left - 6}" y="{y(v) + 4:.1f}" text-anchor="end">{v:.0f}</text>')
+    svg.append(f'<text x="{(left + w - right) / 2}" y="{h - 12}" text-anchor="middle">vertical stress (kPa)</text>')
+    svg.append(f'<text x="16" y="{(top + h - bottom) / 2}" text-anchor="middle" '
+               f'transform="rotate(-90 16 {(top + h - bottom) / 2})">Vs, first arrival (m/s)</text>')
+    for n, fluid in enumerate(f for f in COLOURS if any(r["fluid"] == f for r in rows)):
+        mine = [r for r in rows if r["fluid"] == fluid]
+        colour = COLOURS[fluid]
+        points = " ".join(f'{x(r["vertical_stress_kpa"]):.1f},{y(r["vs_first_arrival_m_s"]):.1f}' for r in mine)
+        svg.append(f'<polyline points="{points}" fill="none" stroke="{colour}"/>')
+        for r in mine:
+            linear = r["linearity_error"] is not None and r["linearity_error"] < 0.01
+            svg.append(f'<circle cx="{x(r["vertical_stress_kpa"]):.1f}" cy="{y(r["vs_first_arrival_m_s"]):.1f}" r="4" '
+                       f'stroke="{colour}" fill="{colour if linear else "white"}"/>')
+        svg.append(f'<text x="{w - right + 10}" y="{top + 16 + 18 * n}" fill="{colour}">{fluid}</text>')
+    svg.append(f'<text x="{w - right + 10}" y="{top + 16 + 18 * len(COLOURS) + 10}">open: nonlinear</text>')
+    return "\n".join(svg + ["</svg>"]) + "\n"
+
+
 def main(out):
     out = pathlib.Path(out)
     rows = []
@@ -73,6 +121,7 @@ def main(out):
         cells = [v if isinstance(v, str) else ("n/a" if v is None else f"{v:.4g}") for v in r.values()]
         lines.append("| " + " | ".join(cells) + " |")
     (out / "chapter4.md").write_text("\n".join(lines) + "\n")
+    (out / "chapter4_vs_stress.svg").write_text(vs_stress_svg(rows))
     print("\n".join(lines))
 
 
