@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Tabulates the Chapter 4 study (run_chapter4.sh): one row per fluid and stress level from the
 JSON that `benderlab bender --json` printed; writes OUT/chapter4.csv, OUT/chapter4.md and the plot
-of Vs against sigma'z, OUT/chapter4_vs_stress.svg (the thesis' Figures 4.3-4.6 in the same axes)."""
+of Vs against sigma'z, OUT/chapter4_vs_stress.svg (the virtual counterpart of the lab data in the
+thesis' Figure 4.4)."""
 import csv
 import json
 import math
