@@ -3,7 +3,8 @@
 // is docs/scene-format.md, "Compression scenes"). Writes DIR/curve.csv, DIR/e_log_stress.png,
 // configuration pictures at the end of preparation and of every leg, snapshots at those states
 // and at the hold points, and a summary (e0, Cc / Cs per leg) on stdout. Ctrl-C (or SIGTERM, or
-// --stop-after-steps) stops it with a checkpoint that --resume goes on from.
+// --stop-after-steps) stops it with a checkpoint that --resume goes on from. --prepared SNAPSHOT
+// skips the preparation and runs the path on the specimen an earlier run prepared.
 #include "atomic_file.hpp"
 #include "command.hpp"
 #include "compression_checkpoint_file.hpp"
@@ -42,6 +43,7 @@ struct CompressArgs {
   std::string output;
   bool json_output = false;
   bool resume = false;
+  std::string prepared; // an earlier run's snapshot_preparation.h5, or empty
   std::uint64_t stop_after_steps = 0; // 0: run to the end
 };
 
@@ -129,7 +131,7 @@ CompressionCheckpointFile checkpoint_to_resume(const fs::path& dir, const experi
 }
 
 json summary_json(const experiments::CompressionScene& scene, const experiments::CompressionResult& result,
-                  const fs::path& dir, double run_time_s, const json& resumed_at_step) {
+                  const fs::path& dir, double run_time_s, const json& resumed_at_step, const json& prepared_from) {
   json milestones = json::array();
   json files = json::array();
   for (const experiments::Milestone& m : result.milestones) {
@@ -154,6 +156,7 @@ json summary_json(const experiments::CompressionScene& scene, const experiments:
           {"steps", result.records.back().step},
           {"run_time_s", run_time_s},
           {"resumed_at_step", resumed_at_step},
+          {"prepared_from", prepared_from},
           {"interrupted", result.interrupted},
           {"initial_void_ratio", result.initial_void_ratio},
           {"fits", fits},
@@ -166,8 +169,11 @@ std::string summary_text(const experiments::CompressionScene& scene, const exper
                          const json& summary, double run_time_s) {
   std::string text;
   if (!result.interrupted) {
-    text = fmt::format("{}: e0 = {:.4f} after preparation; {} steps of {:.4g} s in {:.1f} s\n", scene.title,
-                       result.initial_void_ratio, result.records.back().step, result.time_step_s, run_time_s);
+    const std::string where = summary["prepared_from"].is_null()
+                                  ? "after preparation"
+                                  : "of the specimen prepared in " + summary["prepared_from"].get<std::string>();
+    text = fmt::format("{}: e0 = {:.4f} {}; {} steps of {:.4g} s in {:.1f} s\n", scene.title,
+                       result.initial_void_ratio, where, result.records.back().step, result.time_step_s, run_time_s);
   }
   for (const auto& f : result.fits) text += fit_text(f);
   for (const std::string& note : result.notes) text += "note: " + note + "\n";
@@ -185,6 +191,15 @@ int run_compress(const CompressArgs& a) {
   if (a.resume) {
     resumed = checkpoint_to_resume(dir, scene, scene_text);
     resumed_state = dem::read_snapshot<2>(checkpoint_snapshot_path(dir));
+  }
+  std::optional<dem::Snapshot<2>> prepared;
+  if (!a.prepared.empty()) {
+    if (fs::weakly_canonical(a.prepared).parent_path() == fs::weakly_canonical(dir)) {
+      throw std::runtime_error(a.prepared + ": the prepared specimen is in --output " + a.output +
+                               ", whose files this run replaces; give another --output");
+    }
+    prepared = dem::read_snapshot<2>(a.prepared);
+    experiments::check_prepared_specimen(scene, *prepared, a.prepared); // before anything is written
   }
   fs::create_directories(dir);
   if (!a.resume) { // a checkpoint of an earlier run here would not fit this one
@@ -214,8 +229,9 @@ int run_compress(const CompressArgs& a) {
   const auto progress = [&](const std::string& stage, double f) { bars.update(stage, f); };
   const auto started = std::chrono::steady_clock::now();
   const experiments::CompressionResult result =
-      resumed ? experiments::resume_compression(scene, resumed->checkpoint, *resumed_state, progress, keep, control)
-              : experiments::run_compression(scene, progress, keep, control);
+      resumed    ? experiments::resume_compression(scene, resumed->checkpoint, *resumed_state, progress, keep, control)
+      : prepared ? experiments::compress_prepared(scene, *prepared, a.prepared, progress, keep, control)
+                 : experiments::run_compression(scene, progress, keep, control);
   bars.finish();
   const double run_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
 
@@ -227,7 +243,9 @@ int run_compress(const CompressArgs& a) {
     fs::remove(checkpoint_snapshot_path(dir));
   }
   const json resumed_at_step = resumed ? json(resumed_state->state.step) : json();
-  json summary = summary_json(scene, result, dir, run_time_s, resumed_at_step);
+  // (null when resumed: --prepared and --resume exclude each other)
+  const json prepared_from = prepared ? json(a.prepared) : json();
+  json summary = summary_json(scene, result, dir, run_time_s, resumed_at_step, prepared_from);
   if (result.interrupted) {
     summary["steps"] = stopped_at_step;
     summary["checkpoint"] = checkpoint_json_path(dir).string();
@@ -269,6 +287,12 @@ Command compress_command() {
                            "Stop as Ctrl-C does once the run has passed this time step (counted from the gas), "
                            "writing a checkpoint for --resume: splits a long run into sessions")
                 ->check(CLI::PositiveNumber);
+            sub.add_option("--prepared", a->prepared,
+                           "Skip the preparation: run the path on this specimen, an earlier run's "
+                           "snapshot_preparation.h5 of the same material (checked), e.g. the Chapter 3 specimen "
+                           "for the Chapter 4 holds")
+                ->check(CLI::ExistingFile)
+                ->excludes("--resume");
             return [a] { return run_compress(*a); };
           }};
 }

@@ -154,6 +154,8 @@ struct PlannedStage {
   bool ends_leg = false;
 };
 
+constexpr std::size_t first_path_stage = 2; // after the isotropic compression and the relaxation
+
 std::vector<PlannedStage> plan_stages(const CompressionScene& scene) {
   std::vector<PlannedStage> plan{{PlannedStage::Kind::isotropic}, {PlannedStage::Kind::relaxation}};
   for (std::size_t k = 0; k < scene.path.size(); ++k) {
@@ -178,6 +180,12 @@ public:
         progress_(progress), on_milestone_(on_milestone), control_(control), plan_(plan_stages(scene)) {}
 
   std::size_t stages() const { return plan_.size(); }
+
+  // The oedometer path of a system that is already prepared.
+  void run_path_of_prepared() {
+    end_preparation();
+    run(first_path_stage, nullptr);
+  }
 
   // Runs stages [first, end); `resumed_from_pa` is the start stress of `first` when it is resumed.
   void run(std::size_t first, const double* resumed_from_pa) {
@@ -211,9 +219,7 @@ private:
     case PlannedStage::Kind::relaxation: {
       const dem::StageReport relaxed = dem::relax(system_, scene_.relaxation, stage_callback("relaxation"));
       if (relaxed.stop == dem::StageStop::unloaded) result_.notes.push_back("relaxation: " + relaxed.why);
-      const std::size_t prepared = recorder_.take(system_, "relaxation");
-      result_.initial_void_ratio = result_.records[prepared].void_ratio;
-      milestone("preparation", MilestoneKind::preparation, prepared);
+      end_preparation();
       return;
     }
     case PlannedStage::Kind::stop:
@@ -253,6 +259,13 @@ private:
         milestone("hold_" + kpa_text(h), MilestoneKind::hold, at);
       }
     }
+  }
+
+  // The record labelled as the relaxation's end, as the full run labels it.
+  void end_preparation() {
+    const std::size_t prepared = recorder_.take(system_, "relaxation");
+    result_.initial_void_ratio = result_.records[prepared].void_ratio;
+    milestone("preparation", MilestoneKind::preparation, prepared);
   }
 
   // The record where the running leg started: the last end of preparation or of a leg.
@@ -327,7 +340,7 @@ CompressionResult resume_compression(const CompressionScene& scene, const Compre
   result.fits.clear();
   System<2> system(snapshot.state, snapshot.settings);
   Runner runner(scene, system, result, progress, on_milestone, control);
-  const bool preparing = checkpoint.stage < 2;
+  const bool preparing = checkpoint.stage < first_path_stage;
   if (checkpoint.stage >= runner.stages() || result.records.empty() ||
       (!preparing && (result.milestones.empty() || result.milestones.front().kind != MilestoneKind::preparation))) {
     throw std::invalid_argument("resume compression: the checkpoint (stage " + std::to_string(checkpoint.stage) +
@@ -336,6 +349,19 @@ CompressionResult resume_compression(const CompressionScene& scene, const Compre
                                 scene.file.string() + " (" + std::to_string(runner.stages()) + " stages)");
   }
   runner.run(checkpoint.stage, &checkpoint.stage_from_pa);
+  return result;
+}
+
+CompressionResult compress_prepared(const CompressionScene& scene, const dem::Snapshot<2>& prepared,
+                                    const std::string& source, const CompressionProgress& progress,
+                                    const MilestoneCallback& on_milestone, const CompressionControl& control) {
+  check_prepared_specimen(scene, prepared, source);
+  dem::SystemSettings settings = prepared.settings; // its realised time step
+  settings.threads = scene.system.threads;
+  CompressionResult result;
+  System<2> system(prepared.state, settings);
+  result.time_step_s = system.time_step_s();
+  Runner(scene, system, result, progress, on_milestone, control).run_path_of_prepared();
   return result;
 }
 

@@ -100,3 +100,42 @@ TEST_CASE("compress with a bad scene exits 1 naming file and line and writes not
                     ":1: oedometer.wall_stp_m: unknown key (oedometer takes wall_step_m") != std::string::npos);
   CHECK_FALSE(std::filesystem::exists(out));
 }
+
+TEST_CASE("compress --prepared runs the path on an earlier run's specimen and refuses another material",
+          "[cli][compress]") {
+  const ScratchFolder scratch("compress-prepared");
+  const auto whole = scratch / "whole";
+  REQUIRE(run_cli("compress " + in_quotes(reduced_scene) + " --output " + in_quotes(whole)).exit_code == 0);
+  const auto prepared = whole / "snapshot_preparation.h5";
+
+  const auto path = scratch / "path";
+  const CliResult r = run_cli("compress " + in_quotes(reduced_scene) + " --prepared " + in_quotes(prepared) +
+                              " --output " + in_quotes(path) + " --json");
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  CHECK(nlohmann::json::parse(r.out)["prepared_from"] == prepared.string());
+  // Its curve is the whole run's from the end of preparation on, to the last digit.
+  const auto lines = [](const std::filesystem::path& file) {
+    std::ifstream in(file);
+    std::vector<std::string> all;
+    for (std::string line; std::getline(in, line);) all.push_back(line);
+    return all;
+  };
+  const std::vector<std::string> whole_curve = lines(whole / "curve.csv");
+  const std::vector<std::string> path_curve = lines(path / "curve.csv");
+  REQUIRE(path_curve.size() > 10);
+  REQUIRE(path_curve[1].rfind("relaxation,", 0) == 0);
+  const auto from = std::find(whole_curve.begin(), whole_curve.end(), path_curve[1]);
+  REQUIRE(from != whole_curve.end());
+  CHECK(std::vector<std::string>(from, whole_curve.end()) ==
+        std::vector<std::string>(path_curve.begin() + 1, path_curve.end()));
+
+  const auto refused = scratch / "refused";
+  const CliResult air = run_cli("compress " + in_quotes(std::string(BENDERLAB_SOURCE_DIR) + "/experiments/chapter4/air.toml") +
+                                " --prepared " + in_quotes(prepared) + " --output " + in_quotes(refused));
+  CHECK(air.exit_code == 1);
+  INFO(air.err);
+  CHECK(air.err.find("snapshot_preparation.h5: not the specimen of scene") != std::string::npos);
+  CHECK(air.err.find("coulomb.stiffness_n_m is 0.5 in the prepared specimen, 40 in the scene") != std::string::npos);
+  CHECK_FALSE(std::filesystem::exists(refused)); // refused before anything was written
+}

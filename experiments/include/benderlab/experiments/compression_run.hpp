@@ -119,4 +119,24 @@ CompressionResult resume_compression(const CompressionScene& scene, const Compre
                                      const MilestoneCallback& on_milestone = {},
                                      const CompressionControl& control = {});
 
+// Runs the scene's oedometer path on a specimen prepared by an earlier run (its
+// snapshot_preparation.h5): the same records, milestones and fits from the end of preparation on
+// as the run that prepared it would have given, bit for bit, at the same thread count (the time
+// step and skin are the preparation's). So several paths can share one preparation. Throws
+// std::invalid_argument naming `source` when the specimen is not the scene's: a material
+// parameter, the time-step settings, the number of rods or spheres, or a sphere's radius, mass,
+// rod or charge that differs (the gas seed and box are not compared: the positions are the
+// snapshot's).
+CompressionResult compress_prepared(const CompressionScene& scene, const dem::Snapshot<2>& prepared,
+                                    const std::string& source, const CompressionProgress& progress = {},
+                                    const MilestoneCallback& on_milestone = {},
+                                    const CompressionControl& control = {});
+
+// The check compress_prepared makes first, for a caller that wants to refuse before it writes
+// anything: throws std::invalid_argument "SOURCE: not the specimen of scene FILE: WHAT" for the
+// first difference, e.g. "coulomb.stiffness_n_m is 0.5 in the prepared specimen, 40 in the scene".
+// The spheres are compared with the gas the scene generates, which lists them in the same order.
+void check_prepared_specimen(const CompressionScene& scene, const dem::Snapshot<2>& prepared,
+                             const std::string& source);
+
 } // namespace benderlab::experiments
