@@ -41,12 +41,19 @@ one_fluid() {
 }
 
 # A fluid whose preparation fails (a stage reaching its step cap) is reported and left out.
-wanted() { [[ ( -z ${FLUIDS:-} || " $FLUIDS " == *" $1 "* ) && -e $(scene_of "$1") ]]; }
 try_fluid() {
-  wanted "$1" || return 0
   rm -rf "${out:?}/$1"
   one_fluid "$1" || echo "chapter4: $1 FAILED (see $out/$1.log)" >&2
 }
-try_fluid air & try_fluid ethanol & wait
-try_fluid water_ph4 & try_fluid alkaline_water_ph9 & wait
+fluids=()
+for fluid in air ethanol water_ph4 alkaline_water_ph9; do
+  [[ -z ${FLUIDS:-} || " $FLUIDS " == *" $fluid "* ]] || continue
+  if [[ -e $(scene_of "$fluid") ]]; then fluids+=("$fluid"); else echo "chapter4: no $(scene_of "$fluid"), $fluid left out" >&2; fi
+done
+(( ${#fluids[@]} > 0 )) || { echo "chapter4: no fluid to run (FLUIDS='${FLUIDS:-}', SIZE='${SIZE:-}')" >&2; exit 1; }
+for ((k = 0; k < ${#fluids[@]}; k += 2)); do # two at a time (2 cores)
+  try_fluid "${fluids[k]}" &
+  if (( k + 1 < ${#fluids[@]} )); then try_fluid "${fluids[k + 1]}" & fi
+  wait
+done
 python3 experiments/chapter4/tabulate.py "$out"

@@ -51,7 +51,10 @@ COLOURS = {"air": "#1f77b4", "ethanol": "#2ca02c", "water_ph4": "#d62728", "alka
 def vs_stress_svg(rows):
     """Vs (first-arrival median) against sigma'z on a log axis, one line per fluid; a test flagged
     nonlinear (linearity error >= 0.01) is drawn as an open marker."""
-    rows = [r for r in rows if r["vs_first_arrival_m_s"] == r["vs_first_arrival_m_s"]]
+    rows = [r for r in rows if r["vs_first_arrival_m_s"] > 0 and r["vertical_stress_kpa"] > 0]  # NaN compares False
+    if not rows:
+        return ('<svg xmlns="http://www.w3.org/2000/svg" width="640" height="60"><text x="10" y="30">'
+                'no test gave a first-arrival Vs</text></svg>\n')
     w, h, left, right, top, bottom = 640, 420, 70, 170, 20, 50
     lo = math.floor(math.log10(min(r["vertical_stress_kpa"] for r in rows)))
     hi = math.ceil(math.log10(max(r["vertical_stress_kpa"] for r in rows)))

@@ -54,11 +54,26 @@ void check_prepared_specimen(const CompressionScene& scene, const dem::Snapshot<
   c.same("coulomb.range_m", s.coulomb.range_m, p.coulomb.range_m);
   c.same("bond_rest_overlap_m", s.bond_rest_overlap_m, p.bond_rest_overlap_m);
   // The preparation's realised step is kept; a scene asking for another one is not this run.
-  if (scene.system.time_step_s > 0.0) c.same("run.time_step_s", scene.system.time_step_s, prepared.settings.time_step_s);
-  c.same("run.time_step_fraction", scene.system.time_step_fraction, prepared.settings.time_step_fraction);
+  if (scene.system.time_step_s > 0.0) {
+    c.same("run.time_step_s", scene.system.time_step_s, prepared.settings.time_step_s);
+  } else {
+    c.same("run.time_step_fraction", scene.system.time_step_fraction, prepared.settings.time_step_fraction);
+  }
   c.same("run.skin_m", scene.system.skin_m, prepared.settings.skin_m);
+  // The end of a preparation, not a hold point or a leg's end: the relaxation's damping is still
+  // set (the 1-D stages set theirs, 3.16e-10 kg/s by default) and every wall is at rest.
+  c.same("the background damping (relaxation.background_damping_kg_s; a snapshot of the 1-D path has the "
+         "oedometer's)",
+         scene.relaxation.background_damping_kg_s, p.background_damping_kg_s);
+  for (const dem::Wall<2>& wall : prepared.state.walls) {
+    c.same("the speed of wall " + wall.name + " (m/s; a preparation ends with every wall at rest)", 0.0,
+           wall.velocity_at(prepared.state.time_s));
+  }
 
   const dem::SceneState<2> gas = dem::generate_gas(scene.parameters, scene.specimen);
+  // Walled or laterally periodic (specimen.laterally_periodic); the box's shape is the snapshot's.
+  c.same("the number of walls", static_cast<double>(gas.walls.size()), static_cast<double>(prepared.state.walls.size()));
+  c.same("x periodic (specimen.laterally_periodic)", gas.box.periodic[0], prepared.state.box.periodic[0]);
   const dem::Particles<2>& g = gas.particles;
   const dem::Particles<2>& q = prepared.state.particles;
   c.same("the number of spheres (specimen.rods x specimen.sphere_count)", static_cast<double>(g.size()),

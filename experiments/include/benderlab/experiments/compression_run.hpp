@@ -121,12 +121,9 @@ CompressionResult resume_compression(const CompressionScene& scene, const Compre
 
 // Runs the scene's oedometer path on a specimen prepared by an earlier run (its
 // snapshot_preparation.h5): the same records, milestones and fits from the end of preparation on
-// as the run that prepared it would have given, bit for bit, at the same thread count (the time
-// step and skin are the preparation's). So several paths can share one preparation. Throws
-// std::invalid_argument naming `source` when the specimen is not the scene's: a material
-// parameter, the time-step settings, the number of rods or spheres, or a sphere's radius, mass,
-// rod or charge that differs (the gas seed and box are not compared: the positions are the
-// snapshot's).
+// as a run of this scene from the gas would give, bit for bit, when that run prepares the same
+// specimen at the same thread count (the time step and skin are the preparation's). So several
+// paths can share one preparation. Throws std::invalid_argument from check_prepared_specimen.
 CompressionResult compress_prepared(const CompressionScene& scene, const dem::Snapshot<2>& prepared,
                                     const std::string& source, const CompressionProgress& progress = {},
                                     const MilestoneCallback& on_milestone = {},
@@ -135,7 +132,13 @@ CompressionResult compress_prepared(const CompressionScene& scene, const dem::Sn
 // The check compress_prepared makes first, for a caller that wants to refuse before it writes
 // anything: throws std::invalid_argument "SOURCE: not the specimen of scene FILE: WHAT" for the
 // first difference, e.g. "coulomb.stiffness_n_m is 0.5 in the prepared specimen, 40 in the scene".
-// The spheres are compared with the gas the scene generates, which lists them in the same order.
+// Compared: every material parameter, the time-step settings, walls against x-periodic, the
+// numbers of walls, spheres and bonds, each sphere's radius, mass, rod and charge (against the gas
+// the scene generates, which lists them in the same order), and that it is the end of a
+// preparation (the relaxation's background damping, walls at rest: a hold point or a leg's end
+// is refused). Not compared: the gas seed and void ratio, the box's shape (a tall specimen passes
+// for a square scene), the preparation stages' other settings. A relaxation interrupted part-way
+// (snapshot_interrupted.h5) passes too: give the preparation's snapshot.
 void check_prepared_specimen(const CompressionScene& scene, const dem::Snapshot<2>& prepared,
                              const std::string& source);
 
