@@ -25,7 +25,8 @@ constexpr std::uint32_t pairs_per_batch = 256;
 // and branches on it (and on the end of each sphere's short list) were mispredicted about twice
 // per sphere and step (cachegrind's branch model: 3.8 M -> 0.5 M on the 5,700-sphere granular
 // comparison). The second pass applies the law to each class in a flat loop. Each pair adds its
-// force to both spheres in the sink: touching pairs of a batch in list order, then the others.
+// force to both spheres in the sink: touching pairs of a batch in list order, then the others into
+// the sink's separate Coulomb-only sums, so each sum runs in list order whatever the batches.
 template <int D, bool Periodic, bool Tangential, bool Rolling, bool Charges>
 void pair_kernel(const PairLoop<D>& loop, ForceSink<D> sink) {
   const Particles<D>& p = *loop.particles;
@@ -107,8 +108,8 @@ void pair_kernel(const PairLoop<D>& loop, ForceSink<D> sink) {
       const double product = static_cast<double>(p.charge[i] * p.charge[j]);
       const double magnitude = coulomb_force(radius[i] + radius[j] - distance, product, coulomb_k, range);
       const Vec<D> f = (magnitude / distance) * pair.separation_m;
-      sink.force[i] += f;
-      sink.force[j] -= f;
+      sink.coulomb_force[i] += f;
+      sink.coulomb_force[j] -= f;
     }
   }
 }

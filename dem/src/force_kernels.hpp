@@ -20,6 +20,12 @@ namespace benderlab::dem {
 template <int D> struct ForceSink {
   Vec<D>* force;
   Spin<D>* torque;
+  // Forces of the Coulomb-only pairs (in range, not touching), summed apart from the others and
+  // added by the caller: the pair loop applies a batch's touching pairs first, so one sum over both
+  // kinds would depend on where the batches begin, that is on which non-interacting pairs the list
+  // holds, and a restart (which rebuilds the list at another step) would round differently.
+  // Null for loops that have none (bonds, walls, a law without charges).
+  Vec<D>* coulomb_force = nullptr;
 };
 
 template <int D> struct PairLoop {

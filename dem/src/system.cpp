@@ -82,6 +82,10 @@ System<D>::System(SceneState<D> state, SystemSettings settings)
   const auto extra_threads = static_cast<std::size_t>(settings_.threads - 1);
   thread_force_.assign(extra_threads, std::vector<Vec<D>>(state_.particles.size()));
   thread_torque_.assign(extra_threads, std::vector<Spin<D>>(state_.particles.size()));
+  if (sphere_features_.charges) {
+    thread_coulomb_force_.assign(static_cast<std::size_t>(settings_.threads),
+                                 std::vector<Vec<D>>(state_.particles.size()));
+  }
   // Bonds are shared out by their first sphere; any fixed split keeps a thread count deterministic.
   thread_bonds_.assign(static_cast<std::size_t>(settings_.threads), {});
   for (std::uint32_t b = 0; b < bonds; ++b) {
@@ -222,10 +226,20 @@ template <int D> void System<D>::compute_forces() {
                         state_.bond_tangential_spring_m.data(), state_.bond_rolling_spring_m.data(), dt},
                        sink);
   };
+  const bool charges = !thread_coulomb_force_.empty();
+  const auto coulomb_sums = [&](std::uint32_t t) {
+    if (!charges) return static_cast<Vec<D>*>(nullptr);
+    std::vector<Vec<D>>& sums = thread_coulomb_force_[t];
+    std::fill(sums.begin(), sums.end(), Vec<D>::Zero());
+    return sums.data();
+  };
   std::optional<std::size_t> failed;
   if (threads == 1) {
     clear(p.force, p.torque);
-    failed = pairs_and_bonds(0, {p.force.data(), p.torque.data()});
+    failed = pairs_and_bonds(0, {p.force.data(), p.torque.data(), coulomb_sums(0)});
+    if (charges) {
+      for (std::uint32_t i = 0; i < n; ++i) p.force[i] += thread_coulomb_force_[0][i];
+    }
   } else {
     std::vector<std::optional<std::size_t>> failed_in(static_cast<std::size_t>(threads));
 #pragma omp parallel num_threads(threads)
@@ -235,13 +249,16 @@ template <int D> void System<D>::compute_forces() {
       auto& force = t == 0 ? p.force : thread_force_[t - 1];
       auto& torque = t == 0 ? p.torque : thread_torque_[t - 1];
       clear(force, torque);
-      failed_in[t] = pairs_and_bonds(t, {force.data(), torque.data()});
+      failed_in[t] = pairs_and_bonds(t, {force.data(), torque.data(), coulomb_sums(t)});
 #pragma omp barrier
-      // Fixed-order reduction: thread 0's sums first, then thread 1's, ...
+      // Fixed-order reduction: thread 0's sums first (its Coulomb-only ones after the rest), then
+      // thread 1's, ...
 #pragma omp for schedule(static)
       for (std::uint32_t i = 0; i < n; ++i) {
+        if (charges) p.force[i] += thread_coulomb_force_[0][i];
         for (std::size_t extra = 0; extra < thread_force_.size(); ++extra) {
           p.force[i] += thread_force_[extra][i];
+          if (charges) p.force[i] += thread_coulomb_force_[extra + 1][i];
           p.torque[i] += thread_torque_[extra][i];
         }
       }

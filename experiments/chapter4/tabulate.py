@@ -105,11 +105,14 @@ def main(out):
             rows.append(row(fluid, json.loads(f.read_text())))
     rows.sort(key=lambda r: (r["fluid"], r["vertical_stress_kpa"]))
     # A hold point below the stress the preparation already reached is the same state as the
-    # next one (air: the preparation ends near 10 kPa); keep it once.
+    # next one (air: the preparation ends near 10 kPa), and two holds can be steps apart when a
+    # burst of force reaches the bottom wall (the stop waits for both walls): after the relaxation
+    # before the test they are one state (sigma'z within 0.1 %, e within 1e-4); keep it once.
     unique = []
     for r in rows:
-        if unique and (unique[-1]["fluid"], unique[-1]["vertical_stress_kpa"], unique[-1]["void_ratio"]) == (
-                r["fluid"], r["vertical_stress_kpa"], r["void_ratio"]):
+        if unique and unique[-1]["fluid"] == r["fluid"] and \
+                abs(unique[-1]["vertical_stress_kpa"] - r["vertical_stress_kpa"]) <= 1e-3 * r["vertical_stress_kpa"] and \
+                abs(unique[-1]["void_ratio"] - r["void_ratio"]) <= 1e-4:
             continue
         unique.append(r)
     rows = unique

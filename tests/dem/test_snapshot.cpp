@@ -79,6 +79,34 @@ SceneState<2> squeezed_rows_2d() {
   return s;
 }
 
+// Twelve rows of six rods between four walls, each row touching the next obliquely (every other
+// row shifted 0.1 um along x), neighbouring rods sliding in opposite directions: about 1,000 listed
+// pairs, touching and Coulomb-only ones mixed, so the pair loop works through several batches.
+SceneState<2> stacked_rows_2d(double speed_m_s) {
+  SceneState<2> s;
+  s.parameters = thesis_table_3_1(0.5, 3.16e-9);
+  constexpr int rows = 12;
+  constexpr int rods_per_row = 6;
+  const double lower_row_z = radius_m - touch_overlap_m;
+  const double dz = std::sqrt(std::pow(2.0 * radius_m - touch_overlap_m, 2) - std::pow(0.1e-6, 2));
+  const double first_x = 0.5 * rod_length_m - touch_overlap_m;
+  const double rod_pitch = rod_length_m - touch_overlap_m;
+  for (int r = 0; r < rows; ++r) {
+    for (int c = 0; c < rods_per_row; ++c) {
+      const Vec<2> centre{first_x + c * rod_pitch + 0.1e-6 * (r % 2), lower_row_z + r * dz};
+      add_rod(rod<2>(centre, Vec<2>::UnitX(), {(r + c) % 2 == 0 ? speed_m_s : -speed_m_s, 0.0}), s.particles, s.bonds);
+    }
+  }
+  const double right_wall_x = first_x + (rods_per_row - 0.5) * rod_pitch;
+  const double lid_z = lower_row_z + (rows - 1) * dz + radius_m - touch_overlap_m;
+  s.box.upper_m = {right_wall_x, lid_z};
+  s.walls.push_back(plane<2>("floor", {0.0, 1.0}, 0.0));
+  s.walls.push_back(plane<2>("left", {1.0, 0.0}, 0.0));
+  s.walls.push_back(plane<2>("right", {-1.0, 0.0}, -right_wall_x));
+  s.walls.push_back(plane<2>("lid", {0.0, -1.0}, -lid_z));
+  return s;
+}
+
 // 3-D: two rods along x on the floor and two along y lying across them, in a box periodic in x and
 // y (the first rod crosses the x boundary) and pressed by a lid moving down at 1 m/s.
 SceneState<3> crossed_rods_periodic_3d() {
@@ -222,11 +250,14 @@ template <int D> void check_round_trip(const fs::path& file) {
 }
 
 // Runs n + m steps in one go and n steps, snapshot, m steps in a System built from the file.
-template <int D> void check_continuation(int threads, const fs::path& file) {
+template <int D>
+void check_continuation(int threads, const fs::path& file, const SceneState<D>& scene = dense_scene<D>(),
+                        double skin_m = 0.01e-6) {
   constexpr std::uint64_t before = 250;
   constexpr std::uint64_t after = 350;
-  const SystemSettings settings = settings_with_threads(threads);
-  System<D> uninterrupted(dense_scene<D>(), settings);
+  SystemSettings settings = settings_with_threads(threads);
+  settings.skin_m = skin_m;
+  System<D> uninterrupted(scene, settings);
   uninterrupted.run(before);
   write_snapshot(file, uninterrupted, settings);
   const std::uint64_t rebuilds_at_snapshot = uninterrupted.neighbour_rebuilds();
@@ -274,6 +305,20 @@ TEST_CASE("a 2-D run continued from a snapshot repeats the uninterrupted run exa
   for (int threads : {1, 2}) {
     INFO("threads: " << threads);
     check_continuation<2>(threads, scratch / ("rows-" + std::to_string(threads) + ".h5"));
+  }
+}
+
+// The pair loop applies a batch's touching pairs before its Coulomb-only ones; the sums must not
+// depend on where the batches of the list (rebuilt at other steps after the restart) begin.
+TEST_CASE("a run of many charged rods continued from a snapshot repeats the uninterrupted run exactly",
+          "[dem][snapshot]") {
+  const ScratchFolder scratch("snapshot-continue-many");
+  const SceneState<2> scene = stacked_rows_2d(20.0);
+  REQUIRE(scene.particles.size() == 360);
+  for (int threads : {1, 2}) {
+    INFO("threads: " << threads);
+    // The default skin (0.2 R): the list holds many pairs that do not interact yet.
+    check_continuation<2>(threads, scratch / ("stacked-" + std::to_string(threads) + ".h5"), scene, 0.1e-6);
   }
 }
 
