@@ -80,7 +80,8 @@ def vs_stress_svg(rows):
     svg.append(f'<text x="{(left + w - right) / 2}" y="{h - 12}" text-anchor="middle">vertical stress (kPa)</text>')
     svg.append(f'<text x="16" y="{(top + h - bottom) / 2}" text-anchor="middle" '
                f'transform="rotate(-90 16 {(top + h - bottom) / 2})">Vs, first arrival (m/s)</text>')
-    for n, fluid in enumerate(f for f in COLOURS if any(r["fluid"] == f for r in rows)):
+    shown = [f for f in COLOURS if any(r["fluid"] == f for r in rows)]
+    for n, fluid in enumerate(shown):
         mine = [r for r in rows if r["fluid"] == fluid]
         colour = COLOURS[fluid]
         points = " ".join(f'{x(r["vertical_stress_kpa"]):.1f},{y(r["vs_first_arrival_m_s"]):.1f}' for r in mine)
@@ -90,7 +91,7 @@ def vs_stress_svg(rows):
             svg.append(f'<circle cx="{x(r["vertical_stress_kpa"]):.1f}" cy="{y(r["vs_first_arrival_m_s"]):.1f}" r="4" '
                        f'stroke="{colour}" fill="{colour if linear else "white"}"/>')
         svg.append(f'<text x="{w - right + 10}" y="{top + 16 + 18 * n}" fill="{colour}">{fluid}</text>')
-    svg.append(f'<text x="{w - right + 10}" y="{top + 16 + 18 * len(COLOURS) + 10}">open: nonlinear</text>')
+    svg.append(f'<text x="{w - right + 10}" y="{top + 16 + 18 * len(shown) + 10}">open: nonlinear</text>')
     return "\n".join(svg + ["</svg>"]) + "\n"
 
 
