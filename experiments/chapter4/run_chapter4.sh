@@ -8,7 +8,7 @@
 # FLUIDS="alkaline_water_ph9" runs only those (default: all four); the table covers every fluid
 # whose results are in OUT, so a fluid can be added to an earlier run's OUT. SIZE=300_rods takes
 # the thesis-size scenes FLUID_300_rods.toml instead (fluids without one are left out; give it
-# another OUT; about 70 min per fluid on one core).
+# another OUT; about 80 min per fluid on one core, measured with other runs beside them).
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 out=${1:?usage: run_chapter4.sh OUT [benderlab]}
