@@ -20,7 +20,9 @@ struct BenderArgs {
   std::string output = "bender-test";
   bool json = false;
   int stack = 1;
+  int tile = 1;
   bool laterally_periodic = false;
+  bool static_probe = true;
   std::optional<int> threads; // the snapshot's own when not given
   std::optional<double> permittivity;
   waves::SpecimenBenderSettings settings;
@@ -34,15 +36,27 @@ int run_bender(const BenderArgs& a) {
   if (a.threads) s.settings.threads = *a.threads;
   dem::SceneState<2> state = s.state;
   if (a.laterally_periodic) state = dem::make_laterally_periodic(dem::System<2>(state, s.settings));
+  if (a.tile > 1) {
+    const dem::System<2> one(state, s.settings);
+    if (dem::has_side_walls(one))
+      throw UsageError("bender: --tile needs a laterally periodic specimen and " + a.snapshot +
+                       " has side walls: add --laterally-periodic");
+    state = waves::tile_specimen(one, a.tile);
+  }
   dem::System<2> specimen(a.stack > 1 ? waves::stack_specimen(dem::System<2>(state, s.settings), a.stack) : state,
                           s.settings);
   const std::string relaxation = relax_for_test(specimen);
-  VirtualTestSpec spec = specimen_test_spec(a.snapshot, specimen, s.settings, a.settings, a.permittivity);
+  VirtualTestSpec spec = specimen_test_spec(a.snapshot, specimen, s.settings, a.settings, a.permittivity,
+                                            a.static_probe);
   spec.notes.push_back(relaxation);
   spec.pictures = write_tested_configuration(specimen, a.snapshot, a.output);
   if (a.laterally_periodic)
     spec.notes.push_back("side walls taken away, x periodic over their distance (dem::make_laterally_periodic), "
                          "relaxed before the test");
+  if (a.tile > 1)
+    spec.notes.push_back(fmt::format("row of {} copies of the specimen side by side along x, period {} times the "
+                                     "specimen's (waves/stacked_specimen.hpp), relaxed",
+                                     a.tile, a.tile));
   if (a.stack > 1)
     spec.notes.push_back(fmt::format("column of {} copies of the snapshot's specimen stacked along z and relaxed "
                                      "(waves/stacked_specimen.hpp)",
@@ -62,6 +76,12 @@ Command bender_command() {
             sub.add_flag("--json", a->json, "Print one JSON object on stdout");
             sub.add_option("--stack", a->stack, "Test a column of this many copies of the specimen stacked along z")
                 ->capture_default_str()->check(CLI::Range(1, 1000));
+            sub.add_option("--tile", a->tile,
+                           "Test a row of this many copies of a laterally periodic specimen side by side along x")
+                ->capture_default_str()->check(CLI::Range(1, 1000));
+            sub.add_flag("!--no-static-probe", a->static_probe,
+                         "Leave out the static shear probe of a laterally periodic specimen (its relaxations are "
+                         "the longest part of a test)");
             sub.add_flag("--laterally-periodic", a->laterally_periodic,
                          "Take the side walls away and make x periodic before the test (adds the static shear probe)");
             sub.add_option("--threads", a->threads, "OpenMP threads for the DEM runs (default: the snapshot's)")

@@ -38,7 +38,7 @@ std::string relax_for_test(dem::System<2>& specimen) {
 
 VirtualTestSpec specimen_test_spec(const std::string& title, const dem::System<2>& specimen,
                                    const dem::SystemSettings& system, const waves::SpecimenBenderSettings& settings,
-                                   std::optional<double> permittivity) {
+                                   std::optional<double> permittivity, bool static_probe) {
   const waves::SpecimenBenderPlan plan = waves::plan_specimen_bender_test(specimen, settings);
   VirtualTestSpec spec;
   spec.title = title;
@@ -92,6 +92,8 @@ VirtualTestSpec specimen_test_spec(const std::string& title, const dem::System<2
     spec.notes.push_back("no static shear probe: between fixed side walls a simple shear pushes the rods into the walls "
                          "(measured 1695 MPa on the built-in specimen, 3.7x the Voigt bound): test a laterally "
                          "periodic specimen for it (benderlab bender SNAPSHOT --laterally-periodic)");
+  } else if (!static_probe) {
+    spec.notes.push_back("no static shear probe: left out (--no-static-probe)");
   } else {
     // The held layers are the driven rods and the rods touching the top wall, whole.
     const auto top_rods = waves::rods_near_wall(specimen, dem::BoxWall::top, settings.transmitter_gap_m);

@@ -21,10 +21,11 @@ namespace benderlab::cli {
 std::string relax_for_test(dem::System<2>& specimen);
 
 // `permittivity`: the pore fluid's relative permittivity, for the thesis' effective-density factor
-// (eq. 4.11); none to leave it out.
+// (eq. 4.11); none to leave it out. `static_probe`: run the static shear probe on a laterally
+// periodic specimen (a walled one gets none).
 VirtualTestSpec specimen_test_spec(const std::string& title, const dem::System<2>& specimen,
                                    const dem::SystemSettings& system, const waves::SpecimenBenderSettings& settings,
-                                   std::optional<double> permittivity = std::nullopt);
+                                   std::optional<double> permittivity = std::nullopt, bool static_probe = true);
 
 // DIR/configuration.png of the specimen as tested (mechanical contacts as open circles,
 // electro-chemical interactions as crosses: thesis Figure 4.11a-d) and DIR/force_chains.png

@@ -17,6 +17,7 @@
 #include <cmath>
 #include <iostream>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 
 namespace benderlab::cli {
@@ -28,20 +29,26 @@ constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 
 struct Outcome {
   waves::VirtualShot shot;
+  std::optional<waves::VirtualShot> half_amplitude; // the linearity check's run, when asked
   waves::VirtualShotAnalysis analysis;
-  double wall_time_s;
+  int runs = 0;       // DEM runs timed: the pulse(s) and the quiet run
+  double wall_time_s; // all of them
 };
 
-Outcome run_and_analyse(const VirtualTestSpec& spec, const std::string& label) {
+Outcome run_and_analyse(const VirtualTestSpec& spec, const std::string& label, bool linearity_check) {
   StageBars bars;
   const auto started = std::chrono::steady_clock::now();
-  waves::VirtualShot shot =
-      waves::run_bender_test(spec.state, spec.system, spec.test, [&](double f) { bars.update(label, f); });
+  const std::vector<double> scales = linearity_check ? std::vector<double>{1.0, 0.5} : std::vector<double>{1.0};
+  std::vector<waves::VirtualShot> shots = waves::run_bender_test_at_amplitudes(
+      spec.state, spec.system, spec.test, scales, [&](double f) { bars.update(label, f); });
   bars.finish();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   const auto settings = waves::virtual_analysis_settings(spec.bulk_density_kg_m3, spec.test.pulse.frequency_hz);
-  waves::VirtualShotAnalysis analysis = waves::analyse_virtual_shot(shot, spec.test.receivers, settings);
-  return {std::move(shot), std::move(analysis), wall};
+  waves::VirtualShotAnalysis analysis = waves::analyse_virtual_shot(shots.front(), spec.test.receivers, settings);
+  Outcome o{std::move(shots.front()), std::nullopt, std::move(analysis),
+            static_cast<int>(scales.size()) + (spec.test.subtract_quiet_run ? 1 : 0), wall};
+  if (linearity_check) o.half_amplitude = std::move(shots.back());
+  return o;
 }
 
 const signal::ShotAnalysis& output_analysis(const VirtualTestSpec& spec, const Outcome& o) {
@@ -87,15 +94,9 @@ const signal::MethodResult* find_method(const signal::ShotAnalysis& a, const std
 // output doubled, against the full one (max difference over max |output|). A linear (elastic,
 // non-chaotic) specimen gives ~0; contacts that open, slide or rattle, and runs whose tiny
 // differences grow, give O(1).
-double linearity_error(const VirtualTestSpec& spec, const waves::VirtualShot& full) {
-  VirtualTestSpec half = spec;
-  half.test.pulse.amplitude_m *= 0.5;
-  StageBars bars;
-  const waves::VirtualShot shot = waves::run_bender_test(
-      half.state, half.system, half.test, [&](double f) { bars.update("linearity check (half amplitude)", f); });
-  bars.finish();
+double linearity_error(const waves::VirtualShot& full, const waves::VirtualShot& half) {
   const auto& a = full.trace.channel("output").values;
-  const auto& b = shot.trace.channel("output").values;
+  const auto& b = half.trace.channel("output").values;
   double peak = 0.0, worst = 0.0;
   for (std::size_t k = 0; k < a.size(); ++k) {
     peak = std::max(peak, std::abs(a[k]));
@@ -132,7 +133,7 @@ int run_virtual_test(const VirtualTestSpec& given, const VirtualTestOutput& out)
   if (spec.retune) {
     // The first arrival is the fastest energy and the least disturbed by the reverberation that
     // follows it in a small specimen; the median of all methods stands in when it is not found.
-    const Outcome probe = run_and_analyse(spec, "probe run");
+    const Outcome probe = run_and_analyse(spec, "probe run", false);
     const signal::ShotAnalysis& top = output_analysis(spec, probe);
     const signal::MethodResult* first = find_method(top, "first_deflection");
     const double vs = first && std::isfinite(first->vs_m_s) ? first->vs_m_s : top.median_vs_m_s;
@@ -140,9 +141,9 @@ int run_virtual_test(const VirtualTestSpec& given, const VirtualTestOutput& out)
       throw std::runtime_error("virtual bender test: the probe run found no arrival at the top receiver");
     spec.retune(spec, vs);
   }
-  const Outcome o = run_and_analyse(spec, "virtual bender test");
+  const Outcome o = run_and_analyse(spec, "virtual bender test (and at half amplitude)", true);
   const signal::ShotAnalysis& top = output_analysis(spec, o);
-  const double nonlinearity = linearity_error(spec, o.shot);
+  const double nonlinearity = linearity_error(o.shot, *o.half_amplitude);
   const double rho = spec.bulk_density_kg_m3;
   std::vector<double> fitted;
   for (const auto& f : o.analysis.fits) fitted.push_back(f.vs_m_s);
@@ -172,6 +173,7 @@ int run_virtual_test(const VirtualTestSpec& given, const VirtualTestOutput& out)
              {"linearity_error", finite_or_null(nonlinearity)},
              {"time_step_s", o.shot.time_step_s},
              {"steps_per_run", o.shot.steps},
+             {"runs", o.runs},
              {"wall_time_s", o.wall_time_s},
              {"methods", methods},
              {"median_arrival_fit_vs_m_s", finite_or_null(median_fit_vs)},
@@ -205,8 +207,9 @@ int run_virtual_test(const VirtualTestSpec& given, const VirtualTestOutput& out)
              spec.test.pulse.amplitude_m, o.shot.peak_shear_strain);
   fmt::print("  linearity: half the amplitude, doubled, differs from the full response by {:.2g} of its peak{}\n",
              nonlinearity, nonlinearity > 0.1 ? " (NOT linear: the picks below are not a wave speed you can trust)" : "");
-  fmt::print("  {} steps of {:.4g} s per run{}, {:.1f} s wall time\n", o.shot.steps, o.shot.time_step_s,
-             spec.test.subtract_quiet_run ? " (twice: with and without the pulse)" : "", o.wall_time_s);
+  fmt::print("  {} steps of {:.4g} s per run, {} runs (full and half amplitude{}), {:.1f} s wall time\n",
+             o.shot.steps, o.shot.time_step_s, o.runs, spec.test.subtract_quiet_run ? ", without the pulse" : "",
+             o.wall_time_s);
   fmt::print("  {:<30} {:>22} {:>30}\n", "method", "top receiver: Vs, G0", "arrival-vs-distance fit: Vs, G0");
   for (const auto& fit : o.analysis.fits) {
     const signal::MethodResult* m = find_method(top, fit.method);

@@ -115,6 +115,36 @@ TEST_CASE("bender on a laterally periodic specimen adds the static shear probe",
   CHECK(doc.at("methods").size() == 7);
 }
 
+TEST_CASE("bender tests a row of tiled copies of a laterally periodic specimen", "[cli][bender]") {
+  const ScratchFolder scratch("bender_tiled");
+  const auto snapshot = reduced_hold_point(scratch);
+  const std::string periodic = "bender " + in_quotes(snapshot) + " --laterally-periodic --no-static-probe --json";
+  const CliResult single = run_cli(periodic + " --output " + in_quotes(scratch / "single"));
+  const CliResult row = run_cli(periodic + " --tile 3 --output " + in_quotes(scratch / "row"));
+  INFO(row.err);
+  REQUIRE(single.exit_code == 0);
+  REQUIRE(row.exit_code == 0);
+  const auto one = nlohmann::json::parse(single.out);
+  const auto three = nlohmann::json::parse(row.out);
+  CHECK(three.at("static_probe").is_null());
+  CHECK(three.at("specimen").at("rods").get<double>() == 3 * one.at("specimen").at("rods").get<double>());
+  // The copies start as the specimen and relax alike: the same stress and void ratio.
+  CHECK(three.at("specimen").at("vertical_stress_pa").get<double>() ==
+        Approx(one.at("specimen").at("vertical_stress_pa").get<double>()).epsilon(0.02));
+  CHECK(three.at("specimen").at("void_ratio").get<double>() ==
+        Approx(one.at("specimen").at("void_ratio").get<double>()).epsilon(1e-3));
+  CHECK(three.at("travel_length_m").get<double>() == Approx(one.at("travel_length_m").get<double>()).epsilon(1e-3));
+  const auto& notes = three.at("notes");
+  CHECK(std::any_of(notes.begin(), notes.end(),
+                    [](const auto& n) { return n.template get<std::string>().find("row of 3 copies") == 0; }));
+
+  // Side walls first have to go: refused before anything is written.
+  const CliResult walled = run_cli("bender " + in_quotes(snapshot) + " --tile 2 --output " + in_quotes(scratch / "walled"));
+  CHECK(walled.exit_code != 0);
+  CHECK(walled.err.find("--tile needs a laterally periodic specimen") != std::string::npos);
+  CHECK_FALSE(std::filesystem::exists(scratch / "walled"));
+}
+
 TEST_CASE("bender refuses a file that is not a snapshot, naming it", "[cli][bender]") {
   const ScratchFolder scratch("bender_bad");
   const auto bad = scratch / "not_a_snapshot.h5";

@@ -90,3 +90,27 @@ TEST_CASE("the quiet run removes what the specimen does without the pulse", "[be
   CHECK(peak > 0.0);
   CHECK(worst < 1e-3 * peak);
 }
+
+TEST_CASE("tests at several amplitudes share one quiet run and equal the tests run one by one", "[bender_inputs]") {
+  Setup s;
+  // Not at rest, so the quiet run's part of every channel is not zero.
+  dem::SceneState<2> moving = s.lattice.state;
+  for (auto& v : moving.particles.velocity) v.x() = 1e-4;
+  s.test.subtract_quiet_run = true;
+  const std::vector<VirtualShot> both = run_bender_test_at_amplitudes(moving, {}, s.test, {1.0, 0.5});
+  REQUIRE(both.size() == 2);
+  BenderTestSettings half = s.test;
+  half.pulse.amplitude_m *= 0.5;
+  const VirtualShot alone_full = run_bender_test(moving, {}, s.test);
+  const VirtualShot alone_half = run_bender_test(moving, {}, half);
+  for (const char* channel : {"input", "row_10", "row_20", "row_20_velocity"}) {
+    CHECK(both[0].trace.channel(channel).values == alone_full.trace.channel(channel).values);
+    CHECK(both[1].trace.channel(channel).values == alone_half.trace.channel(channel).values);
+  }
+  // The half-amplitude shot is the half-amplitude test, not a copy of the full one.
+  CHECK(both[1].trace.channel("row_20").values != both[0].trace.channel("row_20").values);
+  CHECK(both[1].peak_shear_strain == alone_half.peak_shear_strain);
+  CHECK_THROWS_WITH(run_bender_test_at_amplitudes(moving, {}, s.test, {}), Catch::Contains("amplitude scale"));
+  CHECK_THROWS_WITH(run_bender_test_at_amplitudes(moving, {}, s.test, {1.0, -0.5}),
+                    Catch::Contains("amplitude scale must be finite and > 0, got -0.5"));
+}

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <unordered_set>
@@ -101,6 +102,16 @@ Recording run_once(dem::System<2> system, const BenderTestSettings& s, bool with
   return rec;
 }
 
+void subtract(Recording& rec, const Recording& quiet) {
+  for (std::size_t r = 0; r < rec.displacement_m.size(); ++r) {
+    for (std::size_t t = 0; t < rec.displacement_m[r].size(); ++t) {
+      rec.displacement_m[r][t] -= quiet.displacement_m[r][t];
+      rec.velocity_m_s[r][t] -= quiet.velocity_m_s[r][t];
+    }
+  }
+  for (std::size_t t = 0; t < rec.wall_force_n.size(); ++t) rec.wall_force_n[t] -= quiet.wall_force_n[t];
+}
+
 double peak_strain(const std::vector<double>& input, const Recording& rec, const std::vector<double>& distance) {
   // Layers in order of height, the transmitter first at distance 0.
   std::vector<std::size_t> order(distance.size());
@@ -121,9 +132,17 @@ double peak_strain(const std::vector<double>& input, const Recording& rec, const
 
 } // namespace
 
-VirtualShot run_bender_test(const dem::SceneState<2>& state, const dem::SystemSettings& system_settings,
-                            const BenderTestSettings& s, const BenderProgress& progress) {
+std::vector<VirtualShot> run_bender_test_at_amplitudes(const dem::SceneState<2>& state,
+                                                       const dem::SystemSettings& system_settings,
+                                                       const BenderTestSettings& s,
+                                                       const std::vector<double>& amplitude_scales,
+                                                       const BenderProgress& progress) {
   check(state, s);
+  if (amplitude_scales.empty()) throw std::invalid_argument("bender test needs at least one amplitude scale");
+  for (double scale : amplitude_scales) {
+    if (!(scale > 0.0) || !std::isfinite(scale))
+      throw std::invalid_argument("bender test amplitude scale must be finite and > 0, got " + std::to_string(scale));
+  }
   const double base = mean_height_m(state.particles, s.transmitter);
   std::vector<double> distance;
   for (const Receiver& r : s.receivers) {
@@ -132,13 +151,12 @@ VirtualShot run_bender_test(const dem::SceneState<2>& state, const dem::SystemSe
       throw std::invalid_argument("receiver '" + r.name + "' is not above the transmitter (mean height " +
                                   std::to_string(distance.back()) + " m above it)");
   }
-  dem::System<2> driven(state, system_settings); // its time step sets the sampling
-  const double dt = driven.time_step_s();
+  const double dt = dem::System<2>(state, system_settings).time_step_s(); // sets the sampling
   const double sample_interval = 1.0 / (s.pulse.frequency_hz * s.samples_per_period);
   const auto per_sample = std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::floor(sample_interval / dt)));
   const auto steps = static_cast<std::uint64_t>(std::ceil(s.duration_s / dt / static_cast<double>(per_sample))) * per_sample;
 
-  const int runs = s.subtract_quiet_run ? 2 : 1;
+  const auto runs = static_cast<int>(amplitude_scales.size()) + (s.subtract_quiet_run ? 1 : 0);
   const std::uint64_t report_every = std::max<std::uint64_t>(1, steps / 200);
   const auto on_step_of = [&](int run) {
     return [&, run](std::uint64_t k) {
@@ -146,34 +164,42 @@ VirtualShot run_bender_test(const dem::SceneState<2>& state, const dem::SystemSe
         progress((static_cast<double>(run) * steps + static_cast<double>(k)) / (runs * static_cast<double>(steps)));
     };
   };
-  Recording rec = run_once(std::move(driven), s, true, steps, per_sample, on_step_of(0));
-  if (s.subtract_quiet_run) {
-    const Recording quiet =
-        run_once(dem::System<2>(state, system_settings), s, false, steps, per_sample, on_step_of(1));
-    for (std::size_t r = 0; r < rec.displacement_m.size(); ++r) {
-      for (std::size_t t = 0; t < rec.displacement_m[r].size(); ++t) {
-        rec.displacement_m[r][t] -= quiet.displacement_m[r][t];
-        rec.velocity_m_s[r][t] -= quiet.velocity_m_s[r][t];
-      }
-    }
-    for (std::size_t t = 0; t < rec.wall_force_n.size(); ++t) rec.wall_force_n[t] -= quiet.wall_force_n[t];
+  // A run is deterministic, so one quiet run serves every amplitude.
+  std::optional<Recording> quiet;
+  if (s.subtract_quiet_run)
+    quiet = run_once(dem::System<2>(state, system_settings), s, false, steps, per_sample, on_step_of(0));
+
+  std::vector<VirtualShot> shots;
+  for (std::size_t a = 0; a < amplitude_scales.size(); ++a) {
+    BenderTestSettings scaled = s;
+    scaled.pulse.amplitude_m *= amplitude_scales[a];
+    Recording rec = run_once(dem::System<2>(state, system_settings), scaled, true, steps, per_sample,
+                             on_step_of(static_cast<int>(a) + (quiet ? 1 : 0)));
+    if (quiet) subtract(rec, *quiet);
+    const double trace_dt = static_cast<double>(per_sample) * dt;
+    std::vector<double> input(rec.displacement_m.front().size());
+    for (std::size_t t = 0; t < input.size(); ++t) input[t] = pulse_displacement_m(scaled.pulse, t * trace_dt);
+    const double strain = peak_strain(input, rec, distance);
+
+    std::vector<signal::Channel> channels{{"input", "m", input}};
+    for (std::size_t r = 0; r < s.receivers.size(); ++r)
+      channels.push_back({s.receivers[r].name, "m", rec.displacement_m[r]});
+    for (std::size_t r = 0; r < s.receivers.size(); ++r)
+      channels.push_back({s.receivers[r].name + "_velocity", "m/s", rec.velocity_m_s[r]});
+    if (s.force_wall) channels.push_back({"wall_force", "N", rec.wall_force_n});
+    signal::SourceInfo source;
+    source.vendor = "virtual";
+    source.model = "benderlab DEM";
+    source.trigger_time_s = 0.0;
+    shots.push_back(
+        VirtualShot{signal::Trace(0.0, trace_dt, std::move(channels), source), distance, strain, dt, steps, per_sample});
   }
+  return shots;
+}
 
-  const double trace_dt = static_cast<double>(per_sample) * dt;
-  std::vector<double> input(rec.displacement_m.front().size());
-  for (std::size_t t = 0; t < input.size(); ++t) input[t] = pulse_displacement_m(s.pulse, t * trace_dt);
-  const double strain = peak_strain(input, rec, distance);
-
-  std::vector<signal::Channel> channels{{"input", "m", input}};
-  for (std::size_t r = 0; r < s.receivers.size(); ++r) channels.push_back({s.receivers[r].name, "m", rec.displacement_m[r]});
-  for (std::size_t r = 0; r < s.receivers.size(); ++r)
-    channels.push_back({s.receivers[r].name + "_velocity", "m/s", rec.velocity_m_s[r]});
-  if (s.force_wall) channels.push_back({"wall_force", "N", rec.wall_force_n});
-  signal::SourceInfo source;
-  source.vendor = "virtual";
-  source.model = "benderlab DEM";
-  source.trigger_time_s = 0.0;
-  return VirtualShot{signal::Trace(0.0, trace_dt, std::move(channels), source), distance, strain, dt, steps, per_sample};
+VirtualShot run_bender_test(const dem::SceneState<2>& state, const dem::SystemSettings& system_settings,
+                            const BenderTestSettings& s, const BenderProgress& progress) {
+  return std::move(run_bender_test_at_amplitudes(state, system_settings, s, {1.0}, progress).front());
 }
 
 } // namespace benderlab::waves

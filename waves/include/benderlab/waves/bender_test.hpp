@@ -64,4 +64,13 @@ using BenderProgress = std::function<void(double fraction_done)>;
 VirtualShot run_bender_test(const dem::SceneState<2>& state, const dem::SystemSettings& system,
                             const BenderTestSettings& settings, const BenderProgress& progress = {});
 
+// The same test once per scale, the pulse's amplitude times it (> 0), in that order: with
+// `subtract_quiet_run` all of them share one quiet run, so a linearity check at a second
+// amplitude costs one run, not two. Each shot is the one run_bender_test gives for that amplitude.
+std::vector<VirtualShot> run_bender_test_at_amplitudes(const dem::SceneState<2>& state,
+                                                       const dem::SystemSettings& system,
+                                                       const BenderTestSettings& settings,
+                                                       const std::vector<double>& amplitude_scales,
+                                                       const BenderProgress& progress = {});
+
 } // namespace benderlab::waves

@@ -16,4 +16,15 @@ namespace benderlab::waves {
 // Throws std::invalid_argument when copies < 1 or the system is not a four-wall specimen.
 dem::SceneState<2> stack_specimen(const dem::System<2>& specimen, int copies);
 
+// A wider specimen: `copies` copies of a laterally periodic specimen (dem::make_laterally_periodic)
+// side by side along x, the period `copies` times the specimen's. Rods are taken whole across the
+// seam; a contact across the seam joins a copy to its neighbour, with its history; the walls keep
+// every copy's contacts. Nothing settles: the copies fit as the specimen fits its own images, so
+// the row starts in the specimen's state and, run as it is, repeats it copy by copy (up to the
+// order of the force sums, whose rounding a chaotic packing amplifies). What it adds is room
+// along x: a period `copies` times longer, and the spheres of a large test (the throughput goal
+// of issue #6) at the specimen's cost of preparation. Cost: copies x the spheres, the same
+// travel time. Throws std::invalid_argument when copies < 1 or the specimen has side walls.
+dem::SceneState<2> tile_specimen(const dem::System<2>& specimen, int copies);
+
 } // namespace benderlab::waves
