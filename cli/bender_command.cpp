@@ -11,6 +11,8 @@
 
 #include <memory>
 #include <optional>
+#include <string>
+#include <vector>
 
 namespace benderlab::cli {
 namespace {
@@ -23,6 +25,8 @@ struct BenderArgs {
   int tile = 1;
   bool laterally_periodic = false;
   bool static_probe = true;
+  bool linearity_check = true;
+  std::optional<double> vs_estimate; // m/s; none: a probe run measures it
   std::optional<int> threads; // the snapshot's own when not given
   std::optional<double> permittivity;
   waves::SpecimenBenderSettings settings;
@@ -36,31 +40,39 @@ int run_bender(const BenderArgs& a) {
   if (a.threads) s.settings.threads = *a.threads;
   dem::SceneState<2> state = s.state;
   if (a.laterally_periodic) state = dem::make_laterally_periodic(dem::System<2>(state, s.settings));
+  dem::System<2> one(state, s.settings);
+  if (a.tile > 1 && dem::has_side_walls(one))
+    throw UsageError("bender: --tile needs a laterally periodic specimen and " + a.snapshot +
+                     " has side walls: add --laterally-periodic");
+  // A row is relaxed as its copy (the copies start alike and stay alike), at a copy's cost; a
+  // column's joints need the column relaxed.
+  std::vector<std::string> notes;
+  if (a.stack == 1 || a.tile > 1) notes.push_back(relax_for_test(one));
   if (a.tile > 1) {
-    const dem::System<2> one(state, s.settings);
-    if (dem::has_side_walls(one))
-      throw UsageError("bender: --tile needs a laterally periodic specimen and " + a.snapshot +
-                       " has side walls: add --laterally-periodic");
     state = waves::tile_specimen(one, a.tile);
+    notes.push_back(fmt::format("row of {} copies of the relaxed specimen side by side along x, period {} times "
+                                "the specimen's (waves/stacked_specimen.hpp)",
+                                a.tile, a.tile));
+  } else {
+    state = one.state();
   }
   dem::System<2> specimen(a.stack > 1 ? waves::stack_specimen(dem::System<2>(state, s.settings), a.stack) : state,
                           s.settings);
-  const std::string relaxation = relax_for_test(specimen);
+  if (a.stack > 1) {
+    notes.push_back(relax_for_test(specimen));
+    notes.push_back(fmt::format("column of {} copies of the snapshot's specimen stacked along z and relaxed "
+                                "(waves/stacked_specimen.hpp)",
+                                a.stack));
+  }
   VirtualTestSpec spec = specimen_test_spec(a.snapshot, specimen, s.settings, a.settings, a.permittivity,
                                             a.static_probe);
-  spec.notes.push_back(relaxation);
+  spec.vs_estimate_m_s = a.vs_estimate;
+  spec.linearity_check = a.linearity_check;
+  spec.notes.insert(spec.notes.end(), notes.begin(), notes.end());
   spec.pictures = write_tested_configuration(specimen, a.snapshot, a.output);
   if (a.laterally_periodic)
     spec.notes.push_back("side walls taken away, x periodic over their distance (dem::make_laterally_periodic), "
                          "relaxed before the test");
-  if (a.tile > 1)
-    spec.notes.push_back(fmt::format("row of {} copies of the specimen side by side along x, period {} times the "
-                                     "specimen's (waves/stacked_specimen.hpp), relaxed",
-                                     a.tile, a.tile));
-  if (a.stack > 1)
-    spec.notes.push_back(fmt::format("column of {} copies of the snapshot's specimen stacked along z and relaxed "
-                                     "(waves/stacked_specimen.hpp)",
-                                     a.stack));
   return run_virtual_test(spec, {a.output, a.json});
 }
 
@@ -82,6 +94,12 @@ Command bender_command() {
             sub.add_flag("!--no-static-probe", a->static_probe,
                          "Leave out the static shear probe of a laterally periodic specimen (its relaxations are "
                          "the longest part of a test)");
+            sub.add_option("--vs-estimate", a->vs_estimate,
+                           "Shear-wave speed (m/s) to set the pulse from, instead of a probe run (e.g. from a "
+                           "test of the same specimen)")
+                ->check(CLI::PositiveNumber);
+            sub.add_flag("!--no-linearity-check", a->linearity_check,
+                         "Leave out the rerun at half the amplitude that measures how linear the response is");
             sub.add_flag("--laterally-periodic", a->laterally_periodic,
                          "Take the side walls away and make x periodic before the test (adds the static shear probe)");
             sub.add_option("--threads", a->threads, "OpenMP threads for the DEM runs (default: the snapshot's)")

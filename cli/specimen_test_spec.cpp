@@ -105,12 +105,12 @@ VirtualTestSpec specimen_test_spec(const std::string& title, const dem::System<2
                                      "rods and the {} spheres of the rods within {:.3g} um of the top wall",
                                      top_rods.size(), 1e6 * settings.transmitter_gap_m));
   }
-  spec.retune = [plan, settings](VirtualTestSpec& tuned, double probe_vs) {
+  spec.retune = [plan, settings](VirtualTestSpec& tuned, double vs, const std::string& source) {
     waves::SpecimenBenderPlan p = plan;
-    const bool capped = waves::tune_pulse(p, probe_vs, settings.travel_times, settings.max_cutoff_fraction, settings);
+    const bool capped = waves::tune_pulse(p, vs, settings.travel_times, settings.max_cutoff_fraction, settings);
     tuned.test = p.test;
-    tuned.notes.push_back(fmt::format("pulse set from the probe run's median Vs {:.4g} m/s for L/lambda = {:.3g}{}",
-                                      probe_vs, settings.l_over_lambda,
+    tuned.notes.push_back(fmt::format("pulse set from {} {:.4g} m/s for L/lambda = {:.3g}{}", source, vs,
+                                      settings.l_over_lambda,
                                       capped ? fmt::format(", capped at {:.2g} of the cut-off", settings.max_cutoff_fraction)
                                              : std::string()));
   };

@@ -130,20 +130,25 @@ double median_of(std::vector<double> v) {
 
 int run_virtual_test(const VirtualTestSpec& given, const VirtualTestOutput& out) {
   VirtualTestSpec spec = given;
-  if (spec.retune) {
+  if (spec.retune && spec.vs_estimate_m_s) {
+    spec.retune(spec, *spec.vs_estimate_m_s, "the given Vs estimate (no probe run)");
+  } else if (spec.retune) {
     // The first arrival is the fastest energy and the least disturbed by the reverberation that
     // follows it in a small specimen; the median of all methods stands in when it is not found.
     const Outcome probe = run_and_analyse(spec, "probe run", false);
     const signal::ShotAnalysis& top = output_analysis(spec, probe);
     const signal::MethodResult* first = find_method(top, "first_deflection");
-    const double vs = first && std::isfinite(first->vs_m_s) ? first->vs_m_s : top.median_vs_m_s;
+    const bool found = first && std::isfinite(first->vs_m_s);
+    const double vs = found ? first->vs_m_s : top.median_vs_m_s;
     if (!std::isfinite(vs))
       throw std::runtime_error("virtual bender test: the probe run found no arrival at the top receiver");
-    spec.retune(spec, vs);
+    spec.retune(spec, vs, found ? "the probe run's first-arrival Vs" : "the probe run's median Vs");
   }
-  const Outcome o = run_and_analyse(spec, "virtual bender test (and at half amplitude)", true);
+  const Outcome o = run_and_analyse(
+      spec, spec.linearity_check ? "virtual bender test (and at half amplitude)" : "virtual bender test",
+      spec.linearity_check);
   const signal::ShotAnalysis& top = output_analysis(spec, o);
-  const double nonlinearity = linearity_error(o.shot, *o.half_amplitude);
+  const double nonlinearity = o.half_amplitude ? linearity_error(o.shot, *o.half_amplitude) : nan;
   const double rho = spec.bulk_density_kg_m3;
   std::vector<double> fitted;
   for (const auto& f : o.analysis.fits) fitted.push_back(f.vs_m_s);
@@ -205,11 +210,15 @@ int run_virtual_test(const VirtualTestSpec& given, const VirtualTestOutput& out)
              "peak shear strain {:.2g}\n",
              spec.test.pulse.cycles, f / 1e6, f / spec.cutoff_frequency_hz, spec.cutoff_frequency_hz / 1e6,
              spec.test.pulse.amplitude_m, o.shot.peak_shear_strain);
-  fmt::print("  linearity: half the amplitude, doubled, differs from the full response by {:.2g} of its peak{}\n",
-             nonlinearity, nonlinearity > 0.1 ? " (NOT linear: the picks below are not a wave speed you can trust)" : "");
-  fmt::print("  {} steps of {:.4g} s per run, {} runs (full and half amplitude{}), {:.1f} s wall time\n",
-             o.shot.steps, o.shot.time_step_s, o.runs, spec.test.subtract_quiet_run ? ", without the pulse" : "",
-             o.wall_time_s);
+  if (o.half_amplitude)
+    fmt::print("  linearity: half the amplitude, doubled, differs from the full response by {:.2g} of its peak{}\n",
+               nonlinearity,
+               nonlinearity > 0.1 ? " (NOT linear: the picks below are not a wave speed you can trust)" : "");
+  else
+    fmt::print("  linearity: not checked (--no-linearity-check)\n");
+  fmt::print("  {} steps of {:.4g} s per run, {} runs ({}{}), {:.1f} s wall time\n", o.shot.steps,
+             o.shot.time_step_s, o.runs, o.half_amplitude ? "full and half amplitude" : "the pulse",
+             spec.test.subtract_quiet_run ? ", without the pulse" : "", o.wall_time_s);
   fmt::print("  {:<30} {:>22} {:>30}\n", "method", "top receiver: Vs, G0", "arrival-vs-distance fit: Vs, G0");
   for (const auto& fit : o.analysis.fits) {
     const signal::MethodResult* m = find_method(top, fit.method);

@@ -128,11 +128,12 @@ TEST_CASE("bender tests a row of tiled copies of a laterally periodic specimen",
   const auto three = nlohmann::json::parse(row.out);
   CHECK(three.at("static_probe").is_null());
   CHECK(three.at("specimen").at("rods").get<double>() == 3 * one.at("specimen").at("rods").get<double>());
-  // The copies start as the specimen and relax alike: the same stress and void ratio.
+  // The copies are copies of the relaxed specimen: its stress, its void ratio (up to the seam's
+  // overlaps, tests/waves/test_stacked_specimen.cpp).
   CHECK(three.at("specimen").at("vertical_stress_pa").get<double>() ==
-        Approx(one.at("specimen").at("vertical_stress_pa").get<double>()).epsilon(0.02));
+        Approx(one.at("specimen").at("vertical_stress_pa").get<double>()).epsilon(1e-9));
   CHECK(three.at("specimen").at("void_ratio").get<double>() ==
-        Approx(one.at("specimen").at("void_ratio").get<double>()).epsilon(1e-3));
+        Approx(one.at("specimen").at("void_ratio").get<double>()).epsilon(1e-5));
   CHECK(three.at("travel_length_m").get<double>() == Approx(one.at("travel_length_m").get<double>()).epsilon(1e-3));
   const auto& notes = three.at("notes");
   CHECK(std::any_of(notes.begin(), notes.end(),
@@ -143,6 +144,42 @@ TEST_CASE("bender tests a row of tiled copies of a laterally periodic specimen",
   CHECK(walled.exit_code != 0);
   CHECK(walled.err.find("--tile needs a laterally periodic specimen") != std::string::npos);
   CHECK_FALSE(std::filesystem::exists(scratch / "walled"));
+}
+
+TEST_CASE("bender --vs-estimate leaves out the probe run, --no-linearity-check the half-amplitude run", "[cli][bender]") {
+  const ScratchFolder scratch("bender_estimate");
+  const auto snapshot = reduced_hold_point(scratch);
+  const CliResult probed = run_cli("bender " + in_quotes(snapshot) + " --json --output " + in_quotes(scratch / "a"));
+  REQUIRE(probed.exit_code == 0);
+  const auto a = nlohmann::json::parse(probed.out);
+  // The probe's speed, as the note gives it (4 digits).
+  const std::string prefix = "pulse set from the probe run's first-arrival Vs ";
+  std::string probe_vs;
+  for (const auto& n : a.at("notes")) {
+    const std::string note = n.get<std::string>();
+    if (note.rfind(prefix, 0) == 0) probe_vs = note.substr(prefix.size(), note.find(" m/s") - prefix.size());
+  }
+  REQUIRE_FALSE(probe_vs.empty());
+  CHECK(a.at("runs").get<int>() == 3);
+  CHECK(a.at("linearity_error").is_number());
+
+  const CliResult given = run_cli("bender " + in_quotes(snapshot) + " --vs-estimate " + probe_vs +
+                                  " --no-linearity-check --json --output " + in_quotes(scratch / "b"));
+  INFO(given.err);
+  REQUIRE(given.exit_code == 0);
+  const auto b = nlohmann::json::parse(given.out);
+  // The same speed sets the same pulse, without a probe run (none on the progress lines either).
+  CHECK(b.at("pulse").at("frequency_hz").get<double>() ==
+        Approx(a.at("pulse").at("frequency_hz").get<double>()).epsilon(1e-3));
+  CHECK(given.err.find("probe run") == std::string::npos);
+  CHECK(probed.err.find("probe run") != std::string::npos);
+  CHECK(b.at("runs").get<int>() == 2);
+  CHECK(b.at("linearity_error").is_null());
+  const auto& notes = b.at("notes");
+  CHECK(std::any_of(notes.begin(), notes.end(), [](const auto& n) {
+    return n.template get<std::string>().find("from the given Vs estimate (no probe run)") != std::string::npos;
+  }));
+  CHECK(run_cli("bender " + in_quotes(snapshot) + " --vs-estimate -3 --output " + in_quotes(scratch / "c")).exit_code == 2);
 }
 
 TEST_CASE("bender refuses a file that is not a snapshot, naming it", "[cli][bender]") {
