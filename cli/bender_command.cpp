@@ -9,6 +9,7 @@
 
 #include <fmt/core.h>
 
+#include <cmath>
 #include <memory>
 #include <optional>
 #include <string>
@@ -24,8 +25,8 @@ struct BenderArgs {
   int stack = 1;
   int tile = 1;
   bool laterally_periodic = false;
-  bool static_probe = true;
-  bool linearity_check = true;
+  bool no_static_probe = false;
+  bool no_linearity_check = false;
   std::optional<double> vs_estimate; // m/s; none: a probe run measures it
   std::optional<int> threads; // the snapshot's own when not given
   std::optional<double> permittivity;
@@ -44,15 +45,17 @@ int run_bender(const BenderArgs& a) {
   if (a.tile > 1 && dem::has_side_walls(one))
     throw UsageError("bender: --tile needs a laterally periodic specimen and " + a.snapshot +
                      " has side walls: add --laterally-periodic");
+  if (a.vs_estimate && !std::isfinite(*a.vs_estimate))
+    throw UsageError("bender: --vs-estimate " + std::to_string(*a.vs_estimate) + " m/s must be a finite speed");
   // A row is relaxed as its copy (the copies start alike and stay alike), at a copy's cost; a
-  // column's joints need the column relaxed.
+  // column's joints need the column relaxed, and only the column.
   std::vector<std::string> notes;
-  if (a.stack == 1 || a.tile > 1) notes.push_back(relax_for_test(one));
+  if (a.stack == 1) notes.push_back(relax_for_test(one));
   if (a.tile > 1) {
     state = waves::tile_specimen(one, a.tile);
-    notes.push_back(fmt::format("row of {} copies of the relaxed specimen side by side along x, period {} times "
-                                "the specimen's (waves/stacked_specimen.hpp)",
-                                a.tile, a.tile));
+    notes.push_back(fmt::format("row of {} copies of the {}specimen side by side along x, period {} times the "
+                                "specimen's (waves/stacked_specimen.hpp)",
+                                a.tile, a.stack == 1 ? "relaxed " : "", a.tile));
   } else {
     state = one.state();
   }
@@ -60,14 +63,13 @@ int run_bender(const BenderArgs& a) {
                           s.settings);
   if (a.stack > 1) {
     notes.push_back(relax_for_test(specimen));
-    notes.push_back(fmt::format("column of {} copies of the snapshot's specimen stacked along z and relaxed "
-                                "(waves/stacked_specimen.hpp)",
-                                a.stack));
+    notes.push_back(fmt::format("column of {} copies of the {} stacked along z and relaxed (waves/stacked_specimen.hpp)",
+                                a.stack, a.tile > 1 ? "row" : "snapshot's specimen"));
   }
   VirtualTestSpec spec = specimen_test_spec(a.snapshot, specimen, s.settings, a.settings, a.permittivity,
-                                            a.static_probe);
+                                            !a.no_static_probe);
   spec.vs_estimate_m_s = a.vs_estimate;
-  spec.linearity_check = a.linearity_check;
+  spec.linearity_check = !a.no_linearity_check;
   spec.notes.insert(spec.notes.end(), notes.begin(), notes.end());
   spec.pictures = write_tested_configuration(specimen, a.snapshot, a.output);
   if (a.laterally_periodic)
@@ -91,14 +93,14 @@ Command bender_command() {
             sub.add_option("--tile", a->tile,
                            "Test a row of this many copies of a laterally periodic specimen side by side along x")
                 ->capture_default_str()->check(CLI::Range(1, 1000));
-            sub.add_flag("!--no-static-probe", a->static_probe,
+            sub.add_flag("--no-static-probe", a->no_static_probe,
                          "Leave out the static shear probe of a laterally periodic specimen (its relaxations are "
                          "the longest part of a test)");
             sub.add_option("--vs-estimate", a->vs_estimate,
                            "Shear-wave speed (m/s) to set the pulse from, instead of a probe run (e.g. from a "
                            "test of the same specimen)")
                 ->check(CLI::PositiveNumber);
-            sub.add_flag("!--no-linearity-check", a->linearity_check,
+            sub.add_flag("--no-linearity-check", a->no_linearity_check,
                          "Leave out the rerun at half the amplitude that measures how linear the response is");
             sub.add_flag("--laterally-periodic", a->laterally_periodic,
                          "Take the side walls away and make x periodic before the test (adds the static shear probe)");

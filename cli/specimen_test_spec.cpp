@@ -82,8 +82,8 @@ VirtualTestSpec specimen_test_spec(const std::string& title, const dem::System<2
       fmt::format("transmitter: the {} spheres of the rods within {:.3g} um of the bottom wall, moved along x; "
                   "receivers: {} layers up to the top wall ('output' next to it)",
                   plan.test.transmitter.size(), 1e6 * settings.transmitter_gap_m, plan.test.receivers.size()),
-      fmt::format("mean-field (Voigt) Vs estimate {:.4g} m/s ({} mechanical contacts, {} long-range springs) "
-                  "set the probe run's pulse (at most 0.1 of the cut-off)",
+      fmt::format("mean-field (Voigt) Vs estimate {:.4g} m/s ({} mechanical contacts, {} long-range springs), "
+                  "an upper bound: it sets the probe run's pulse (at most 0.1 of the cut-off) when there is one",
                   plan.vs_estimate_m_s, plan.mean_field.mechanical_contacts, plan.mean_field.long_range_springs),
       "receiver signals: run with the pulse minus the same run without it (removes the specimen's creep)",
       "rods are ~10 um long: a wavelength of a few rod lengths makes this a near-field, dispersive test "

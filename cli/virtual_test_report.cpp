@@ -131,7 +131,8 @@ double median_of(std::vector<double> v) {
 int run_virtual_test(const VirtualTestSpec& given, const VirtualTestOutput& out) {
   VirtualTestSpec spec = given;
   if (spec.retune && spec.vs_estimate_m_s) {
-    spec.retune(spec, *spec.vs_estimate_m_s, "the given Vs estimate (no probe run)");
+    spec.notes.push_back("no probe run: the pulse is set from the given Vs estimate (--vs-estimate)");
+    spec.retune(spec, *spec.vs_estimate_m_s, "the given Vs estimate");
   } else if (spec.retune) {
     // The first arrival is the fastest energy and the least disturbed by the reverberation that
     // follows it in a small specimen; the median of all methods stands in when it is not found.
@@ -216,9 +217,9 @@ int run_virtual_test(const VirtualTestSpec& given, const VirtualTestOutput& out)
                nonlinearity > 0.1 ? " (NOT linear: the picks below are not a wave speed you can trust)" : "");
   else
     fmt::print("  linearity: not checked (--no-linearity-check)\n");
-  fmt::print("  {} steps of {:.4g} s per run, {} runs ({}{}), {:.1f} s wall time\n", o.shot.steps,
-             o.shot.time_step_s, o.runs, o.half_amplitude ? "full and half amplitude" : "the pulse",
-             spec.test.subtract_quiet_run ? ", without the pulse" : "", o.wall_time_s);
+  fmt::print("  {} steps of {:.4g} s per run, {} DEM runs (pulse{}{}), {:.1f} s wall time\n", o.shot.steps,
+             o.shot.time_step_s, o.runs, o.half_amplitude ? ", half-amplitude pulse" : "",
+             spec.test.subtract_quiet_run ? ", quiet run" : "", o.wall_time_s);
   fmt::print("  {:<30} {:>22} {:>30}\n", "method", "top receiver: Vs, G0", "arrival-vs-distance fit: Vs, G0");
   for (const auto& fit : o.analysis.fits) {
     const signal::MethodResult* m = find_method(top, fit.method);

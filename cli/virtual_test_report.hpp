@@ -39,12 +39,12 @@ struct VirtualTestSpec {
   // Pictures of the specimen written before the test (configuration, force chains), listed with
   // the test's own files.
   std::vector<std::filesystem::path> pictures;
-  // When set, the test is run twice: a probe run as specified, then this sets the pulse from the
-  // probe's Vs at the top receiver (first arrival, else the median of the methods; `source` says
-  // which, for the notes) before the run that is reported.
+  // When set, a probe run as specified comes first, then this sets the pulse from the probe's Vs
+  // at the top receiver (first arrival, else the median of the methods; `source` says which, for
+  // the notes) before the run that is reported; or from vs_estimate_m_s, without a probe run.
   std::function<void(VirtualTestSpec& spec, double vs_m_s, const std::string& source)> retune;
   // A shear-wave speed (m/s) to retune from instead of a probe run, e.g. from a test of the same
-  // specimen: the probe run, as long as the reported one, is left out.
+  // specimen: the probe run (about as long as the reported one) is left out.
   std::optional<double> vs_estimate_m_s;
   // The reported test is repeated at half the amplitude (one more DEM run) to measure how linear
   // the response is.

@@ -9,6 +9,8 @@
 # whose results are in OUT, so a fluid can be added to an earlier run's OUT. SIZE=300_rods takes
 # the thesis-size scenes FLUID_300_rods.toml instead (fluids without one are left out; give it
 # another OUT; about 80 min per fluid on one core, measured with other runs beside them).
+# PERIODIC=1 also tests each level laterally periodic (`bender --laterally-periodic`: the side
+# walls taken away, x periodic, plus the static shear probe), into bender_LEVEL_periodic.json.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 out=${1:?usage: run_chapter4.sh OUT [benderlab]}
@@ -34,8 +36,13 @@ one_fluid() {
     [[ -e $snapshot ]] || continue # an unmatched pattern (no such hold)
     local name
     name=$(basename "$snapshot" .h5)
+    local test="$dir/bender_${name#snapshot_}"
     "$benderlab" bender "$snapshot" --permittivity "$(permittivity "$fluid")" --json \
-      --output "$dir/bender_${name#snapshot_}" > "$dir/bender_${name#snapshot_}.json" 2>> "$out/$fluid.log" || return 1
+      --output "$test" > "$test.json" 2>> "$out/$fluid.log" || return 1
+    if [[ ${PERIODIC:-} == 1 ]]; then
+      "$benderlab" bender "$snapshot" --laterally-periodic --permittivity "$(permittivity "$fluid")" --json \
+        --output "${test}_periodic" > "${test}_periodic.json" 2>> "$out/$fluid.log" || return 1
+    fi
   done
   echo "chapter4: $fluid done" >&2
 }

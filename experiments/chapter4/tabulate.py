@@ -1,8 +1,9 @@
 #!/usr/bin/env python3
 """Tabulates the Chapter 4 study (run_chapter4.sh): one row per fluid and stress level from the
-JSON that `benderlab bender --json` printed; writes OUT/chapter4.csv, OUT/chapter4.md and the plot
-of Vs against sigma'z, OUT/chapter4_vs_stress.svg (the virtual counterpart of the lab data in the
-thesis' Figure 4.4)."""
+JSON that `benderlab bender --json` printed (walled tests, and laterally periodic ones,
+bender_*_periodic.json, when run_chapter4.sh ran with PERIODIC=1); writes OUT/chapter4.csv,
+OUT/chapter4.md and the plot of Vs against sigma'z, OUT/chapter4_vs_stress.svg (the virtual
+counterpart of the lab data in the thesis' Figure 4.4)."""
 import csv
 import json
 import math
@@ -18,7 +19,7 @@ def fit_vs(doc, method):
     return v if v is not None else float("nan")
 
 
-def row(fluid, doc):
+def row(fluid, sides, doc):
     first = [fit_vs(doc, m) for m in FIRST_ARRIVAL]
     first = [v for v in first if v == v]
     vs = statistics.median(first) if first else float("nan")
@@ -26,8 +27,10 @@ def row(fluid, doc):
     g0 = rho * vs * vs
     spec = doc["specimen"]
     eff = doc["effective_density"]
+    probe = doc["static_probe"]
     return {
         "fluid": fluid,
+        "sides": sides,
         "vertical_stress_kpa": spec["vertical_stress_pa"] / 1e3,
         "void_ratio": spec["void_ratio"],
         "vs_first_arrival_m_s": vs,
@@ -36,6 +39,7 @@ def row(fluid, doc):
         "g0_dem_effective_mpa": g0 * eff["dem_factor"] / 1e6,
         "g0_thesis_effective_mpa": g0 * eff["thesis_factor"] / 1e6,
         "mean_field_g_mpa": doc["static_mean_field_g_pa"] / 1e6,
+        "static_probe_g_mpa": probe["g_pa"] / 1e6 if probe else float("nan"),
         "force_carrying_fraction": spec["force_carrying_rod_fraction"],
         "thesis_alpha": eff["thesis_factor"],
         "mechanical_contacts": spec["mechanical_contacts"],
@@ -49,8 +53,9 @@ COLOURS = {"air": "#1f77b4", "ethanol": "#2ca02c", "water_ph4": "#d62728", "alka
 
 
 def vs_stress_svg(rows):
-    """Vs (first-arrival median) against sigma'z on a log axis, one line per fluid; a test flagged
-    nonlinear (linearity error >= 0.01) is drawn as an open marker."""
+    """Vs (first-arrival median) against sigma'z on a log axis, one line per fluid and sides (walls:
+    solid line and circles; laterally periodic: dashed line and squares); a test flagged nonlinear
+    (linearity error >= 0.01) is drawn as an open marker."""
     rows = [r for r in rows if r["vs_first_arrival_m_s"] > 0 and r["vertical_stress_kpa"] > 0]  # NaN compares False
     if not rows:
         return ('<svg xmlns="http://www.w3.org/2000/svg" width="640" height="60"><text x="10" y="30">'
@@ -82,16 +87,28 @@ def vs_stress_svg(rows):
                f'transform="rotate(-90 16 {(top + h - bottom) / 2})">Vs, first arrival (m/s)</text>')
     shown = [f for f in COLOURS if any(r["fluid"] == f for r in rows)]
     for n, fluid in enumerate(shown):
-        mine = [r for r in rows if r["fluid"] == fluid]
         colour = COLOURS[fluid]
-        points = " ".join(f'{x(r["vertical_stress_kpa"]):.1f},{y(r["vs_first_arrival_m_s"]):.1f}' for r in mine)
-        svg.append(f'<polyline points="{points}" fill="none" stroke="{colour}"/>')
-        for r in mine:
-            linear = r["linearity_error"] is not None and r["linearity_error"] < 0.01
-            svg.append(f'<circle cx="{x(r["vertical_stress_kpa"]):.1f}" cy="{y(r["vs_first_arrival_m_s"]):.1f}" r="4" '
-                       f'stroke="{colour}" fill="{colour if linear else "white"}"/>')
+        for sides in ("walls", "periodic"):
+            mine = [r for r in rows if r["fluid"] == fluid and r["sides"] == sides]
+            if not mine:
+                continue
+            dash = ' stroke-dasharray="5,3"' if sides == "periodic" else ""
+            points = " ".join(f'{x(r["vertical_stress_kpa"]):.1f},{y(r["vs_first_arrival_m_s"]):.1f}' for r in mine)
+            svg.append(f'<polyline points="{points}" fill="none" stroke="{colour}"{dash}/>')
+            for r in mine:
+                linear = r["linearity_error"] is not None and r["linearity_error"] < 0.01
+                cx, cy, fill = x(r["vertical_stress_kpa"]), y(r["vs_first_arrival_m_s"]), colour if linear else "white"
+                if sides == "periodic":
+                    svg.append(f'<rect x="{cx - 4:.1f}" y="{cy - 4:.1f}" width="8" height="8" stroke="{colour}" fill="{fill}"/>')
+                else:
+                    svg.append(f'<circle cx="{cx:.1f}" cy="{cy:.1f}" r="4" stroke="{colour}" fill="{fill}"/>')
         svg.append(f'<text x="{w - right + 10}" y="{top + 16 + 18 * n}" fill="{colour}">{fluid}</text>')
-    svg.append(f'<text x="{w - right + 10}" y="{top + 16 + 18 * len(shown) + 10}">open: nonlinear</text>')
+    legend = ["open: nonlinear"]
+    if any(r["sides"] == "periodic" for r in rows):
+        legend.append("squares, dashed:")
+        legend.append("laterally periodic")
+    for k, text in enumerate(legend):
+        svg.append(f'<text x="{w - right + 10}" y="{top + 16 + 18 * (len(shown) + k) + 10}">{text}</text>')
     return "\n".join(svg + ["</svg>"]) + "\n"
 
 
@@ -103,15 +120,16 @@ def main(out):
             if f.stat().st_size == 0:  # a test that failed or is still running printed nothing
                 print(f"tabulate: {f} is empty, left out", file=sys.stderr)
                 continue
-            rows.append(row(fluid, json.loads(f.read_text())))
-    rows.sort(key=lambda r: (r["fluid"], r["vertical_stress_kpa"]))
+            sides = "periodic" if f.stem.endswith("_periodic") else "walls"
+            rows.append(row(fluid, sides, json.loads(f.read_text())))
+    rows.sort(key=lambda r: (r["fluid"], r["sides"] != "walls", r["vertical_stress_kpa"]))
     # A hold point below the stress the preparation already reached is the same state as the
     # next one (air: the preparation ends near 10 kPa), and two holds can be steps apart when a
     # burst of force reaches the bottom wall (the stop waits for both walls): after the relaxation
     # before the test they are one state (sigma'z within 0.1 %, e within 1e-4); keep it once.
     unique = []
     for r in rows:
-        if unique and unique[-1]["fluid"] == r["fluid"] and \
+        if unique and unique[-1]["fluid"] == r["fluid"] and unique[-1]["sides"] == r["sides"] and \
                 abs(unique[-1]["vertical_stress_kpa"] - r["vertical_stress_kpa"]) <= 1e-3 * r["vertical_stress_kpa"] and \
                 abs(unique[-1]["void_ratio"] - r["void_ratio"]) <= 1e-4:
             continue

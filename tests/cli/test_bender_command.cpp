@@ -149,7 +149,9 @@ TEST_CASE("bender tests a row of tiled copies of a laterally periodic specimen",
 TEST_CASE("bender --vs-estimate leaves out the probe run, --no-linearity-check the half-amplitude run", "[cli][bender]") {
   const ScratchFolder scratch("bender_estimate");
   const auto snapshot = reduced_hold_point(scratch);
-  const CliResult probed = run_cli("bender " + in_quotes(snapshot) + " --json --output " + in_quotes(scratch / "a"));
+  // A long wavelength, so that the pulse is not capped at 0.2 of the cut-off and follows the speed.
+  const std::string options = " --l-over-lambda 0.5 --json";
+  const CliResult probed = run_cli("bender " + in_quotes(snapshot) + options + " --output " + in_quotes(scratch / "a"));
   REQUIRE(probed.exit_code == 0);
   const auto a = nlohmann::json::parse(probed.out);
   // The probe's speed, as the note gives it (4 digits).
@@ -164,7 +166,7 @@ TEST_CASE("bender --vs-estimate leaves out the probe run, --no-linearity-check t
   CHECK(a.at("linearity_error").is_number());
 
   const CliResult given = run_cli("bender " + in_quotes(snapshot) + " --vs-estimate " + probe_vs +
-                                  " --no-linearity-check --json --output " + in_quotes(scratch / "b"));
+                                  " --no-linearity-check" + options + " --output " + in_quotes(scratch / "b"));
   INFO(given.err);
   REQUIRE(given.exit_code == 0);
   const auto b = nlohmann::json::parse(given.out);
@@ -176,10 +178,18 @@ TEST_CASE("bender --vs-estimate leaves out the probe run, --no-linearity-check t
   CHECK(b.at("runs").get<int>() == 2);
   CHECK(b.at("linearity_error").is_null());
   const auto& notes = b.at("notes");
+  INFO(notes.dump(1));
+  CHECK(std::any_of(notes.begin(), notes.end(), [&](const auto& n) {
+    return n.template get<std::string>() == "pulse set from the given Vs estimate " + probe_vs + " m/s for L/lambda = 0.5";
+  }));
   CHECK(std::any_of(notes.begin(), notes.end(), [](const auto& n) {
-    return n.template get<std::string>().find("from the given Vs estimate (no probe run)") != std::string::npos;
+    return n.template get<std::string>().rfind("no probe run", 0) == 0;
   }));
   CHECK(run_cli("bender " + in_quotes(snapshot) + " --vs-estimate -3 --output " + in_quotes(scratch / "c")).exit_code == 2);
+  const CliResult nan = run_cli("bender " + in_quotes(snapshot) + " --vs-estimate nan --output " + in_quotes(scratch / "c"));
+  CHECK(nan.exit_code == 2);
+  CHECK(nan.err.find("--vs-estimate nan m/s must be a finite speed") != std::string::npos);
+  CHECK_FALSE(std::filesystem::exists(scratch / "c"));
 }
 
 TEST_CASE("bender refuses a file that is not a snapshot, naming it", "[cli][bender]") {

@@ -110,6 +110,15 @@ TEST_CASE("tests at several amplitudes share one quiet run and equal the tests r
   // The half-amplitude shot is the half-amplitude test, not a copy of the full one.
   CHECK(both[1].trace.channel("row_20").values != both[0].trace.channel("row_20").values);
   CHECK(both[1].peak_shear_strain == alone_half.peak_shear_strain);
+  // Three DEM runs, not four: the progress of one run without a quiet twin, counted, three times.
+  const auto progress_calls = [&](const BenderTestSettings& settings, const std::vector<double>& scales) {
+    int calls = 0;
+    run_bender_test_at_amplitudes(moving, {}, settings, scales, [&](double) { ++calls; });
+    return calls;
+  };
+  BenderTestSettings alone = s.test;
+  alone.subtract_quiet_run = false;
+  CHECK(progress_calls(s.test, {1.0, 0.5}) == 3 * progress_calls(alone, {1.0}));
   CHECK_THROWS_WITH(run_bender_test_at_amplitudes(moving, {}, s.test, {}), Catch::Contains("amplitude scale"));
   CHECK_THROWS_WITH(run_bender_test_at_amplitudes(moving, {}, s.test, {1.0, -0.5}),
                     Catch::Contains("amplitude scale must be finite and > 0, got -0.5"));

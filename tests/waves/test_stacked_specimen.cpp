@@ -134,11 +134,18 @@ TEST_CASE("a tiled row repeats a laterally periodic specimen along x, seam conta
   tiled.step();
   const double scale = largest_force(single.particles());
   double worst = 0.0;
+  double largest_torque = 0.0, worst_torque = 0.0; // the rolling springs act through torques only
   for (int c = 0; c < copies; ++c) {
-    for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t i = 0; i < n; ++i) {
       worst = std::max(worst, (tiled.particles().force[c * n + i] - single.particles().force[i]).norm());
+      largest_torque = std::max(largest_torque, std::abs(single.particles().torque[i]));
+      worst_torque = std::max(worst_torque, std::abs(tiled.particles().torque[c * n + i] -
+                                                     single.particles().torque[i]));
+    }
   }
   CHECK(worst < 1e-9 * scale);
+  REQUIRE(largest_torque > 0.0);
+  CHECK(worst_torque < 1e-9 * largest_torque);
 
   // And so it goes on: 2,000 steps later the copies still follow the specimen.
   for (int k = 1; k < 2000; ++k) {

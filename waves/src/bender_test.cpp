@@ -4,8 +4,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
 #include <numeric>
 #include <optional>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <unordered_set>
@@ -14,6 +16,12 @@ namespace benderlab::waves {
 namespace {
 
 using Ids = std::vector<std::uint32_t>;
+
+std::string exact_text(double v) {
+  std::ostringstream s;
+  s << std::setprecision(17) << v;
+  return s.str();
+}
 
 void check_layer(const Ids& spheres, std::size_t sphere_count, const std::string& what) {
   if (spheres.empty()) throw std::invalid_argument(what + " has no sphere");
@@ -141,7 +149,7 @@ std::vector<VirtualShot> run_bender_test_at_amplitudes(const dem::SceneState<2>&
   if (amplitude_scales.empty()) throw std::invalid_argument("bender test needs at least one amplitude scale");
   for (double scale : amplitude_scales) {
     if (!(scale > 0.0) || !std::isfinite(scale))
-      throw std::invalid_argument("bender test amplitude scale must be finite and > 0, got " + std::to_string(scale));
+      throw std::invalid_argument("bender test amplitude scale must be finite and > 0, got " + exact_text(scale));
   }
   const double base = mean_height_m(state.particles, s.transmitter);
   std::vector<double> distance;

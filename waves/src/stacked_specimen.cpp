@@ -108,6 +108,13 @@ dem::SceneState<2> tile_specimen(const dem::System<2>& specimen, int copies) {
   const std::int32_t rods = rod_count(one.particles);
   // Each rod whole (it may straddle the seam), so that a copy's bonds stay inside the copy.
   const std::vector<dem::Vec<2>> whole = dem::unwrapped_rod_positions(one.box, one.particles);
+  for (const dem::Bond& b : one.bonds) {
+    // unwrapped_rod_positions follows a rod sphere by sphere in index order.
+    if (std::abs(whole[b.first].x() - whole[b.second].x()) > 0.5 * width)
+      throw std::invalid_argument("tile_specimen: the bond of spheres " + std::to_string(b.first) + " and " +
+                                  std::to_string(b.second) + " spans half the period once its rod is taken whole: "
+                                  "the spheres of a rod must follow each other in index order");
+  }
 
   dem::SceneState<2> row = without_spheres(one);
   row.box.upper_m.x() = row.box.lower_m.x() + copies * width;
