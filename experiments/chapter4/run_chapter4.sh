@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # The Chapter 4 study (issue #6): for each pore fluid, prepare and load a 60-rod specimen with
-# hold points (benderlab compress), run the virtual bender test at each of the six stress levels
+# hold points (benderlab compress), run the virtual bender test at each hold and at the load's end
 # (benderlab bender --json), and tabulate Vs, G0 with bulk and effective density, the static
-# mean-field G and the packing measures (tabulate.py) into OUT/chapter4.md and OUT/chapter4.csv.
-# Two fluids run at a time (2 cores). About 20 minutes on this project's 2-core machine.
+# mean-field G and the packing measures (tabulate.py) into OUT/chapter4.md and OUT/chapter4.csv,
+# with how many well-separated stress levels each fluid got. Two fluids run at a time (2 cores).
 #   experiments/chapter4/run_chapter4.sh OUT [path/to/benderlab]
 # FLUIDS="alkaline_water_ph9" runs only those (default: all four); the table covers every fluid
 # whose results are in OUT, so a fluid can be added to an earlier run's OUT. SIZE=300_rods takes
@@ -32,7 +32,7 @@ one_fluid() {
   # (set -e does not act inside a function called from ||: each failure returns by hand)
   "$benderlab" compress "$(scene_of "$fluid")" --output "$dir" > "$out/$fluid.compress.txt" \
     2> "$out/$fluid.log" || return 1
-  for snapshot in "$dir"/snapshot_hold_*kPa.h5 "$dir"/snapshot_load_1_64kPa.h5; do
+  for snapshot in "$dir"/snapshot_hold_*kPa.h5 "$dir"/snapshot_load_1_*kPa.h5; do
     [[ -e $snapshot ]] || continue # an unmatched pattern (no such hold)
     local name
     name=$(basename "$snapshot" .h5)

@@ -49,6 +49,41 @@ def row(fluid, sides, doc):
     }
 
 
+# The bender command flags a test whose half-amplitude rerun differs by more than this (x its peak).
+NONLINEAR = 0.1
+
+
+# Stress levels count as distinct when at least this factor apart (20 %: tested stresses of states
+# a few load steps apart differ by less).
+LEVEL_RATIO = 1.2
+
+
+def separated_levels(rows, ratio=LEVEL_RATIO):
+    """Per fluid and sides: the issue's six stress levels, counted on states far enough apart to
+    differ (each at least `ratio` times the last one kept, from the lowest), over all tested states
+    and over those with a first-arrival Vs from a test not flagged nonlinear."""
+    def usable(r):
+        error = r["linearity_error"]
+        return r["vs_first_arrival_m_s"] == r["vs_first_arrival_m_s"] and error is not None and error <= NONLINEAR
+
+    def spread(group):
+        kept = []
+        for r in sorted(group, key=lambda r: r["vertical_stress_kpa"]):
+            if not kept or r["vertical_stress_kpa"] >= ratio * kept[-1]["vertical_stress_kpa"]:
+                kept.append(r)
+        return kept
+
+    apart = f"levels >= {round((ratio - 1) * 100)} % apart"
+    lines = [f"| fluid | sides | states tested | {apart} | {apart}, linear with a Vs | sigma'z of the latter (kPa) |",
+             "|---|---|---|---|---|---|"]
+    for key in dict.fromkeys((r["fluid"], r["sides"]) for r in rows):
+        group = [r for r in rows if (r["fluid"], r["sides"]) == key]
+        good = spread([r for r in group if usable(r)])
+        levels = ", ".join(f"{r['vertical_stress_kpa']:.3g}" for r in good)
+        lines.append(f"| {key[0]} | {key[1]} | {len(group)} | {len(spread(group))} | {len(good)} | {levels} |")
+    return lines
+
+
 COLOURS = {"air": "#1f77b4", "ethanol": "#2ca02c", "water_ph4": "#d62728", "alkaline_water_ph9": "#9467bd"}
 
 
@@ -146,6 +181,7 @@ def main(out):
     for r in rows:
         cells = [v if isinstance(v, str) else ("n/a" if v is None else f"{v:.4g}") for v in r.values()]
         lines.append("| " + " | ".join(cells) + " |")
+    lines += ["", *separated_levels(rows)]
     (out / "chapter4.md").write_text("\n".join(lines) + "\n")
     (out / "chapter4_vs_stress.svg").write_text(vs_stress_svg(rows))
     print("\n".join(lines))
