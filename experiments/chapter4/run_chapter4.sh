@@ -4,6 +4,8 @@
 # (benderlab bender --json), and tabulate Vs, G0 with bulk and effective density, the static
 # mean-field G and the packing measures (tabulate.py) into OUT/chapter4.md and OUT/chapter4.csv,
 # with how many well-separated stress levels each fluid got. Two fluids run at a time (2 cores).
+# Measured 2026-12-17 (Intel VM, one thread per fluid): air 750 s, ethanol 701 s, water pH 4
+# 757 s (25 tests each), alkaline 3,086 s (6 tests): about 65 min with alkaline beside the rest.
 #   experiments/chapter4/run_chapter4.sh OUT [path/to/benderlab]
 # FLUIDS="alkaline_water_ph9" runs only those (default: all four); the table covers every fluid
 # whose results are in OUT, so a fluid can be added to an earlier run's OUT. SIZE=300_rods takes

@@ -90,7 +90,7 @@ COLOURS = {"air": "#1f77b4", "ethanol": "#2ca02c", "water_ph4": "#d62728", "alka
 def vs_stress_svg(rows):
     """Vs (first-arrival median) against sigma'z on a log axis, one line per fluid and sides (walls:
     solid line and circles; laterally periodic: dashed line and squares); a test flagged nonlinear
-    (linearity error >= 0.01) is drawn as an open marker."""
+    (linearity error above NONLINEAR, as the bender command flags it) is drawn as an open marker."""
     rows = [r for r in rows if r["vs_first_arrival_m_s"] > 0 and r["vertical_stress_kpa"] > 0]  # NaN compares False
     if not rows:
         return ('<svg xmlns="http://www.w3.org/2000/svg" width="640" height="60"><text x="10" y="30">'
@@ -131,7 +131,7 @@ def vs_stress_svg(rows):
             points = " ".join(f'{x(r["vertical_stress_kpa"]):.1f},{y(r["vs_first_arrival_m_s"]):.1f}' for r in mine)
             svg.append(f'<polyline points="{points}" fill="none" stroke="{colour}"{dash}/>')
             for r in mine:
-                linear = r["linearity_error"] is not None and r["linearity_error"] < 0.01
+                linear = r["linearity_error"] is not None and r["linearity_error"] <= NONLINEAR
                 cx, cy, fill = x(r["vertical_stress_kpa"]), y(r["vs_first_arrival_m_s"]), colour if linear else "white"
                 if sides == "periodic":
                     svg.append(f'<rect x="{cx - 4:.1f}" y="{cy - 4:.1f}" width="8" height="8" stroke="{colour}" fill="{fill}"/>')
