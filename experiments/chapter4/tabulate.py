@@ -58,14 +58,20 @@ NONLINEAR = 0.1
 LEVEL_RATIO = 1.2
 
 
+def linear(r):
+    """A test not flagged nonlinear (the bender command's flag)."""
+    return r["linearity_error"] is not None and r["linearity_error"] <= NONLINEAR
+
+
+LEVEL_COLUMNS = ("fluid", "sides", "vertical_stress_kpa", "void_ratio", "vs_first_arrival_m_s", "g0_bulk_mpa",
+                 "g0_thesis_effective_mpa", "mean_field_g_mpa", "mechanical_contacts", "long_range_interactions",
+                 "force_carrying_fraction", "l_over_lambda_received", "linearity_error")
+
+
 def separated_levels(rows, ratio=LEVEL_RATIO):
     """Per fluid and sides: the issue's six stress levels, counted on states far enough apart to
     differ (each at least `ratio` times the last one kept, from the lowest), over all tested states
-    and over those with a first-arrival Vs from a test not flagged nonlinear."""
-    def usable(r):
-        error = r["linearity_error"]
-        return r["vs_first_arrival_m_s"] == r["vs_first_arrival_m_s"] and error is not None and error <= NONLINEAR
-
+    and over those with a first-arrival Vs from a linear test; then the latter levels' main columns."""
     def spread(group):
         kept = []
         for r in sorted(group, key=lambda r: r["vertical_stress_kpa"]):
@@ -74,13 +80,23 @@ def separated_levels(rows, ratio=LEVEL_RATIO):
         return kept
 
     apart = f"levels >= {round((ratio - 1) * 100)} % apart"
-    lines = [f"| fluid | sides | states tested | {apart} | {apart}, linear with a Vs | sigma'z of the latter (kPa) |",
-             "|---|---|---|---|---|---|"]
+    counts = [f"| fluid | sides | states tested | {apart} | {apart}, linear with a Vs | sigma'z of the latter (kPa) |",
+              "|---|---|---|---|---|---|"]
+    levels = []
     for key in dict.fromkeys((r["fluid"], r["sides"]) for r in rows):
         group = [r for r in rows if (r["fluid"], r["sides"]) == key]
-        good = spread([r for r in group if usable(r)])
-        levels = ", ".join(f"{r['vertical_stress_kpa']:.3g}" for r in good)
-        lines.append(f"| {key[0]} | {key[1]} | {len(group)} | {len(spread(group))} | {len(good)} | {levels} |")
+        good = spread([r for r in group if linear(r) and r["vs_first_arrival_m_s"] == r["vs_first_arrival_m_s"]])
+        stresses = ", ".join(f"{r['vertical_stress_kpa']:.3g}" for r in good)
+        counts.append(f"| {key[0]} | {key[1]} | {len(group)} | {len(spread(group))} | {len(good)} | {stresses} |")
+        levels += good
+    return counts + ["", *markdown_table(levels, LEVEL_COLUMNS)]
+
+
+def markdown_table(rows, cols):
+    lines = ["| " + " | ".join(cols) + " |", "|" + "---|" * len(cols)]
+    for r in rows:
+        cells = [r[c] if isinstance(r[c], str) else ("n/a" if r[c] is None else f"{r[c]:.4g}") for c in cols]
+        lines.append("| " + " | ".join(cells) + " |")
     return lines
 
 
@@ -131,8 +147,7 @@ def vs_stress_svg(rows):
             points = " ".join(f'{x(r["vertical_stress_kpa"]):.1f},{y(r["vs_first_arrival_m_s"]):.1f}' for r in mine)
             svg.append(f'<polyline points="{points}" fill="none" stroke="{colour}"{dash}/>')
             for r in mine:
-                linear = r["linearity_error"] is not None and r["linearity_error"] <= NONLINEAR
-                cx, cy, fill = x(r["vertical_stress_kpa"]), y(r["vs_first_arrival_m_s"]), colour if linear else "white"
+                cx, cy, fill = x(r["vertical_stress_kpa"]), y(r["vs_first_arrival_m_s"]), colour if linear(r) else "white"
                 if sides == "periodic":
                     svg.append(f'<rect x="{cx - 4:.1f}" y="{cy - 4:.1f}" width="8" height="8" stroke="{colour}" fill="{fill}"/>')
                 else:
@@ -176,12 +191,7 @@ def main(out):
         w = csv.DictWriter(f, fieldnames=list(rows[0]))
         w.writeheader()
         w.writerows(rows)
-    cols = list(rows[0])
-    lines = ["| " + " | ".join(cols) + " |", "|" + "---|" * len(cols)]
-    for r in rows:
-        cells = [v if isinstance(v, str) else ("n/a" if v is None else f"{v:.4g}") for v in r.values()]
-        lines.append("| " + " | ".join(cells) + " |")
-    lines += ["", *separated_levels(rows)]
+    lines = [*markdown_table(rows, list(rows[0])), "", *separated_levels(rows)]
     (out / "chapter4.md").write_text("\n".join(lines) + "\n")
     (out / "chapter4_vs_stress.svg").write_text(vs_stress_svg(rows))
     print("\n".join(lines))
