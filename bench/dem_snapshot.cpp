@@ -1,0 +1,58 @@
+// DEM throughput on a saved specimen: the workload of a clay Simulation (issue #5) as it really is,
+// a loose packing of bonded rods where the bond forces, not the contacts, take most of the time
+// (bench_dem's dense packing has the opposite mix). Not part of ctest.
+//   build/bench/bench_dem_snapshot SNAPSHOT.h5 [--benchmark_repetitions=9]
+// e.g. the snapshot_preparation.h5 of `benderlab compress experiments/compression/simulation_3_water_ph4.toml`.
+// On a host whose speed drifts, the minimum over repetitions is the steadiest figure.
+#include "benderlab/dem/snapshot.hpp"
+
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+namespace {
+
+using namespace benderlab::dem;
+
+constexpr std::uint64_t steps_per_iteration = 20;
+
+void BM_snapshot_steps(benchmark::State& state, const std::string& file) {
+  Snapshot<2> snapshot = read_snapshot<2>(file);
+  snapshot.settings.threads = static_cast<int>(state.range(0));
+  System<2> system(snapshot.state, snapshot.settings);
+  for (auto _ : state) system.run(steps_per_iteration);
+  const double particle_steps = static_cast<double>(state.iterations()) * static_cast<double>(steps_per_iteration) *
+                                static_cast<double>(system.particles().size());
+  state.counters["s/particle_step"] =
+      benchmark::Counter(particle_steps, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["spheres"] = static_cast<double>(system.particles().size());
+  state.counters["bonds"] = static_cast<double>(system.bonds().size());
+}
+
+double smallest(const std::vector<double>& v) { return *std::min_element(v.begin(), v.end()); }
+
+} // namespace
+
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  if (argc != 2) {
+    std::fprintf(stderr, "usage: %s SNAPSHOT.h5 [--benchmark_...]\n", argv[0]);
+    return 2;
+  }
+  const std::string file = argv[1];
+  // Real time: with 2 threads the main thread's CPU time would count only half the work.
+  benchmark::RegisterBenchmark("snapshot_steps", BM_snapshot_steps, file)
+      ->ArgName("threads")
+      ->Arg(1)
+      ->Arg(2)
+      ->UseRealTime()
+      ->Unit(benchmark::kMillisecond)
+      ->ComputeStatistics("min", smallest);
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
