@@ -5,14 +5,17 @@
 
 namespace benderlab::dem {
 
-// separation = x_i - x_j (minimum image), distance = |separation| > 0.
-template <int D>
-BENDERLAB_INLINE ContactPoint<D> sphere_contact_point(const Vec<D>& separation, double distance, double radius_i,
-                                            double radius_j, const Vec<D>& velocity_i,
-                                            const Vec<D>& velocity_j, const Spin<D>& spin_i,
-                                            const Spin<D>& spin_j) {
-  ContactPoint<D> c;
-  c.normal = separation * (1.0 / distance);
+// separation = x_i - x_j (minimum image), distance = |separation| > 0; one contact or four bonds.
+template <typename K>
+BENDERLAB_INLINE ContactPointOf<K> sphere_contact_point(const typename K::Vector& separation,
+                                                      const typename K::Real& distance,
+                                                      const typename K::Real& radius_i,
+                                                      const typename K::Real& radius_j,
+                                                      const typename K::Vector& velocity_i,
+                                                      const typename K::Vector& velocity_j,
+                                                      const typename K::Turn& spin_i, const typename K::Turn& spin_j) {
+  ContactPointOf<K> c;
+  c.normal = separation * typename K::Real(1.0 / distance);
   c.overlap_m = radius_i + radius_j - distance;
   c.lever_i_m = radius_i - 0.5 * c.overlap_m;
   c.lever_j_m = radius_j - 0.5 * c.overlap_m;

@@ -1,5 +1,6 @@
 #include "force_kernels.hpp"
 
+#include "compiled_for.hpp"
 #include "contact_point.hpp"
 
 #include <algorithm>
@@ -88,9 +89,9 @@ void pair_kernel(const PairLoop<D>& loop, ForceSink<D> sink) {
         const double product = static_cast<double>(p.charge[i] * p.charge[j]);
         extra = coulomb_force(radius[i] + radius[j] - distance, product, coulomb_k, range);
       }
-      const ContactPoint<D> c = sphere_contact_point<D>(pair.separation_m, distance, radius[i], radius[j],
+      const ContactPoint<D> c = sphere_contact_point<OneContact<D>>(pair.separation_m, distance, radius[i], radius[j],
                                                         velocity[i], velocity[j], spin[i], spin[j]);
-      const ContactResponse<D> r = contact_response<D, Tangential, Rolling>(
+      const ContactResponse<D> r = contact_response<Tangential, Rolling>(
           c, contact, extra, loop.dt_s, Tangential ? &tangential[pair.listed] : nullptr,
           Rolling ? &rolling[pair.listed] : nullptr);
       sink.force[i] += r.force_on_i;
@@ -114,50 +115,6 @@ void pair_kernel(const PairLoop<D>& loop, ForceSink<D> sink) {
   }
 }
 
-// Bonds: the contact law with the constant pull, for the bonds of `which` in their order.
-template <int D, bool Periodic, bool Tangential, bool Rolling>
-std::optional<std::size_t> bond_kernel(const BondLoop<D>& loop, ForceSink<D> sink) {
-  const Particles<D>& p = *loop.particles;
-  const ContactParameters contact = loop.parameters->sphere_contact;
-  const double pull = -contact.normal_stiffness_n_m * loop.parameters->bond_rest_overlap_m;
-  const MinimumImage<D> image(*loop.box);
-  const Vec<D>* const position = p.position.data();
-  const Vec<D>* const velocity = p.velocity.data();
-  const Spin<D>* const spin = p.angular_velocity.data();
-  const double* const radius = p.radius.data();
-  const Bond* const bonds = loop.bonds->data();
-  for (const std::uint32_t b : *loop.which) {
-    const std::uint32_t i = bonds[b].first;
-    const std::uint32_t j = bonds[b].second;
-    Vec<D> d = position[i] - position[j];
-    if constexpr (Periodic) d = image(d);
-    const double distance = d.norm();
-    if (!(distance < radius[i] + radius[j])) return b;
-    const ContactPoint<D> c =
-        sphere_contact_point<D>(d, distance, radius[i], radius[j], velocity[i], velocity[j], spin[i], spin[j]);
-    const ContactResponse<D> r = contact_response<D, Tangential, Rolling>(
-        c, contact, pull, loop.dt_s, Tangential ? &loop.tangential_spring_m[b] : nullptr,
-        Rolling ? &loop.rolling_spring_m[b] : nullptr);
-    sink.force[i] += r.force_on_i;
-    sink.force[j] -= r.force_on_i;
-    if constexpr (Tangential || Rolling) {
-      sink.torque[i] += r.torque_on_i;
-      sink.torque[j] += r.torque_on_j;
-    }
-  }
-  return std::nullopt;
-}
-
-// The instance of a kernel compiled for run-time switches: `pick` is a template lambda that takes
-// them, in order, as compile-time booleans.
-template <bool... Chosen, typename Pick> auto compiled_for(Pick pick) {
-  return pick.template operator()<Chosen...>();
-}
-template <bool... Chosen, typename Pick, typename... Switches>
-auto compiled_for(Pick pick, bool next, Switches... rest) {
-  return next ? compiled_for<Chosen..., true>(pick, rest...) : compiled_for<Chosen..., false>(pick, rest...);
-}
-
 // A history spring of contact k, or none when the law does not use it.
 template <int D> Vec<D>* spring_of(std::vector<Vec<D>>& springs, std::size_t k) {
   return springs.empty() ? nullptr : &springs[k];
@@ -171,13 +128,6 @@ template <int D> PairKernel<D> select_pair_kernel(bool periodic, const ContactFe
         return &pair_kernel<D, Periodic, Tangential, Rolling, Charges>;
       },
       periodic, features.tangential, features.rolling, features.charges);
-}
-
-template <int D> BondKernel<D> select_bond_kernel(bool periodic, const ContactFeatures& features) {
-  return compiled_for([]<bool Periodic, bool Tangential, bool Rolling>() {
-                        return &bond_kernel<D, Periodic, Tangential, Rolling>;
-                      },
-                      periodic, features.tangential, features.rolling);
 }
 
 template <int D>
@@ -211,8 +161,6 @@ void add_wall_forces(const Particles<D>& p, const ContactParameters& contact,
 
 template PairKernel<2> select_pair_kernel<2>(bool, const ContactFeatures&);
 template PairKernel<3> select_pair_kernel<3>(bool, const ContactFeatures&);
-template BondKernel<2> select_bond_kernel<2>(bool, const ContactFeatures&);
-template BondKernel<3> select_bond_kernel<3>(bool, const ContactFeatures&);
 template void add_wall_forces(const Particles<2>&, const ContactParameters&, const ContactFeatures&, double,
                               std::vector<Wall<2>>&, std::vector<WallContacts<2>>&, double, ForceSink<2>);
 template void add_wall_forces(const Particles<3>&, const ContactParameters&, const ContactFeatures&, double,

@@ -1,8 +1,7 @@
 #pragma once
-// Force loops over sphere pairs, bonds and wall contacts. The pair and bond loops are compiled for
-// every combination of the contact-law parts, and each force computation picks its instances; the
-// wall loop, a small share of the work, chooses the parts at run time.
-#include "benderlab/dem/bond.hpp"
+// Force loops over sphere pairs and wall contacts (bonds: bond_kernels.hpp). The pair loop is
+// compiled for every combination of the contact-law parts, and each force computation picks its
+// instance; the wall loop, a small share of the work, chooses the parts at run time.
 #include "benderlab/dem/box.hpp"
 #include "benderlab/dem/contact_features.hpp"
 #include "benderlab/dem/interaction_parameters.hpp"
@@ -41,24 +40,6 @@ template <int D> struct PairLoop {
 template <int D> using PairKernel = void (*)(const PairLoop<D>&, ForceSink<D>);
 
 template <int D> PairKernel<D> select_pair_kernel(bool periodic, const ContactFeatures& features);
-
-// Bonds: the contact law plus the constant pull, for the bonds listed in `which` (in that order).
-// The kernel returns the index of the first of them whose spheres no longer overlap (the bond has
-// failed).
-template <int D> struct BondLoop {
-  const Box<D>* box;
-  const Particles<D>* particles;
-  const InteractionParameters* parameters;
-  const std::vector<Bond>* bonds;
-  const std::vector<std::uint32_t>* which;
-  Vec<D>* tangential_spring_m; // one per bond
-  Vec<D>* rolling_spring_m;
-  double dt_s;
-};
-
-template <int D> using BondKernel = std::optional<std::size_t> (*)(const BondLoop<D>&, ForceSink<D>);
-
-template <int D> BondKernel<D> select_bond_kernel(bool periodic, const ContactFeatures& features);
 
 template <int D>
 void add_wall_forces(const Particles<D>& particles, const ContactParameters& contact,

@@ -55,7 +55,7 @@ template <int D> void add_pair_stresses(const System<D>& system, StressAverage<D
       const Vec<D> coulomb_on_i = (coulomb / distance) * branch;
       sum.coulomb += branch * coulomb_on_i.transpose();
       if (distance >= touch) continue;
-      const ContactPoint<D> c = sphere_contact_point<D>(branch, distance, p.radius[i], p.radius[j], p.velocity[i],
+      const ContactPoint<D> c = sphere_contact_point<OneContact<D>>(branch, distance, p.radius[i], p.radius[j], p.velocity[i],
                                                         p.velocity[j], p.angular_velocity[i], p.angular_velocity[j]);
       const Vec<D> total = contact_force(features, c, par.sphere_contact, coulomb,
                                          copy_springs(list.tangential_spring_m, list.rolling_spring_m, k));
@@ -74,7 +74,7 @@ template <int D> void add_bond_stresses(const System<D>& system, StressAverage<D
     const std::uint32_t j = bonds[b].second;
     const Vec<D> branch = minimum_image(system.box(), Vec<D>(p.position[i] - p.position[j]));
     const double distance = branch.norm();
-    const ContactPoint<D> c = sphere_contact_point<D>(branch, distance, p.radius[i], p.radius[j], p.velocity[i],
+    const ContactPoint<D> c = sphere_contact_point<OneContact<D>>(branch, distance, p.radius[i], p.radius[j], p.velocity[i],
                                                       p.velocity[j], p.angular_velocity[i], p.angular_velocity[j]);
     const Vec<D> f = contact_force(system.sphere_features(), c, contact, pull,
                                    copy_springs(system.bond_tangential_springs(), system.bond_rolling_springs(), b));

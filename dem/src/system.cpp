@@ -1,6 +1,7 @@
 #include "benderlab/dem/system.hpp"
 
 #include "benderlab/dem/run_errors.hpp"
+#include "bond_kernels.hpp"
 #include "force_kernels.hpp"
 #include "verlet_passes.hpp"
 
@@ -87,11 +88,13 @@ System<D>::System(SceneState<D> state, SystemSettings settings)
                                  std::vector<Vec<D>>(state_.particles.size()));
   }
   // Bonds are shared out by their first sphere; any fixed split keeps a thread count deterministic.
-  thread_bonds_.assign(static_cast<std::size_t>(settings_.threads), {});
+  std::vector<std::vector<std::uint32_t>> thread_bonds(static_cast<std::size_t>(settings_.threads));
   for (std::uint32_t b = 0; b < bonds; ++b) {
     const std::uint32_t block = state_.bonds[b].first / spheres_per_block;
-    thread_bonds_[block % static_cast<std::uint32_t>(settings_.threads)].push_back(b);
+    thread_bonds[block % static_cast<std::uint32_t>(settings_.threads)].push_back(b);
   }
+  thread_bond_runs_.clear();
+  for (const auto& which : thread_bonds) thread_bond_runs_.push_back(bond_runs(state_.bonds, which));
 
   rebuild_neighbours();
   restore_history();
@@ -221,8 +224,8 @@ template <int D> void System<D>::compute_forces() {
       const std::uint32_t end = std::min(n, first + spheres_per_block);
       kernel({&state_.box, &p, &state_.parameters, &neighbours_, dt, first, end}, sink);
     }
-    if (thread_bonds_[t].empty()) return std::optional<std::size_t>{};
-    return bond_kernel({&state_.box, &p, &state_.parameters, &state_.bonds, &thread_bonds_[t],
+    if (thread_bond_runs_[t].empty()) return std::optional<std::size_t>{};
+    return bond_kernel({&state_.box, &p, &state_.parameters, &state_.bonds, &thread_bond_runs_[t],
                         state_.bond_tangential_spring_m.data(), state_.bond_rolling_spring_m.data(), dt},
                        sink);
   };
@@ -233,13 +236,31 @@ template <int D> void System<D>::compute_forces() {
     std::fill(sums.begin(), sums.end(), Vec<D>::Zero());
     return sums.data();
   };
+  // Then, sphere by sphere, in a fixed order: the other threads' sums and every thread's
+  // Coulomb-only sums (thread 0's first), and the background drag -c v.
+  const double background = state_.parameters.background_damping_kg_s;
+  const auto finish_spheres = [&](std::uint32_t first, std::uint32_t end) {
+    Vec<D>* const force = p.force.data();
+    Spin<D>* const torque = p.torque.data();
+    const Vec<D>* const velocity = p.velocity.data();
+    const Vec<D>* const coulomb = charges ? thread_coulomb_force_[0].data() : nullptr;
+    for (std::uint32_t i = first; i < end; ++i) {
+      Vec<D> f = force[i];
+      if (charges) f += coulomb[i];
+      for (std::size_t extra = 0; extra < thread_force_.size(); ++extra) {
+        f += thread_force_[extra][i];
+        if (charges) f += thread_coulomb_force_[extra + 1][i];
+        torque[i] += thread_torque_[extra][i];
+      }
+      if (background > 0.0) f -= background * velocity[i];
+      force[i] = f;
+    }
+  };
   std::optional<std::size_t> failed;
   if (threads == 1) {
     clear(p.force, p.torque);
     failed = pairs_and_bonds(0, {p.force.data(), p.torque.data(), coulomb_sums(0)});
-    if (charges) {
-      for (std::uint32_t i = 0; i < n; ++i) p.force[i] += thread_coulomb_force_[0][i];
-    }
+    finish_spheres(0, n);
   } else {
     std::vector<std::optional<std::size_t>> failed_in(static_cast<std::size_t>(threads));
 #pragma omp parallel num_threads(threads)
@@ -251,17 +272,8 @@ template <int D> void System<D>::compute_forces() {
       clear(force, torque);
       failed_in[t] = pairs_and_bonds(t, {force.data(), torque.data(), coulomb_sums(t)});
 #pragma omp barrier
-      // Fixed-order reduction: thread 0's sums first (its Coulomb-only ones after the rest), then
-      // thread 1's, ...
-#pragma omp for schedule(static)
-      for (std::uint32_t i = 0; i < n; ++i) {
-        if (charges) p.force[i] += thread_coulomb_force_[0][i];
-        for (std::size_t extra = 0; extra < thread_force_.size(); ++extra) {
-          p.force[i] += thread_force_[extra][i];
-          if (charges) p.force[i] += thread_coulomb_force_[extra + 1][i];
-          p.torque[i] += thread_torque_[extra][i];
-        }
-      }
+      const std::uint32_t count = static_cast<std::uint32_t>(threads);
+      finish_spheres(n / count * t + std::min(t, n % count), n / count * (t + 1) + std::min(t + 1, n % count));
     }
     for (const auto& f : failed_in) {
       if (f && (!failed || *f < *failed)) failed = f;
@@ -276,14 +288,11 @@ template <int D> void System<D>::compute_forces() {
         << " N was exceeded (rods do not break in this model; the loading is too violent for the bonds)";
     report_instability(b.first, msg.str());
   }
+  // The walls last: few spheres touch them, so this serial part is short.
   const ForceSink<D> sink{p.force.data(), p.torque.data()};
   if (!state_.walls.empty()) {
     add_wall_forces(p, state_.parameters.wall_contact, wall_features_, state_.time_s - 0.5 * dt, state_.walls,
                     wall_contacts_, dt, sink);
-  }
-  const double background = state_.parameters.background_damping_kg_s;
-  if (background > 0.0) {
-    for (std::size_t i = 0; i < p.size(); ++i) p.force[i] -= background * p.velocity[i];
   }
 }
 

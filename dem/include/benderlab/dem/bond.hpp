@@ -10,4 +10,12 @@ struct Bond {
   std::uint32_t second = 0;
 };
 
+// Bonds first_bond .. first_bond + count - 1, taken in that order. With count > 1 they form a
+// chain: bond first_bond + k joins spheres first_sphere + k and first_sphere + k + 1.
+struct BondRun {
+  std::uint32_t first_bond;
+  std::uint32_t count;
+  std::uint32_t first_sphere;
+};
+
 } // namespace benderlab::dem

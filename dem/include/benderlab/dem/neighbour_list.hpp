@@ -59,11 +59,11 @@ public:
       half_[a] = box.periodic[static_cast<std::size_t>(a)] ? 0.5 * length_[a] : std::numeric_limits<double>::infinity();
     }
   }
-  // One axis of it, for loops that work axis by axis.
-  double along(int a, double separation) const {
-    if (separation > half_[a]) return separation - length_[a];
-    if (separation < -half_[a]) return separation + length_[a];
-    return separation;
+  // One axis of it, for loops that work axis by axis: a double, or lanes of separations (a
+  // vector type whose comparisons and ?: work lane by lane).
+  template <typename T> T along(int a, T separation) const {
+    return separation > half_[a] ? separation - length_[a]
+                                 : (separation < -half_[a] ? separation + length_[a] : separation);
   }
   Vec<D> operator()(Vec<D> separation) const {
     for (int a = 0; a < D; ++a) separation[a] = along(a, separation[a]);
@@ -91,10 +91,9 @@ public:
       upper_[a] = periodic ? box.upper_m[a] : std::numeric_limits<double>::infinity();
     }
   }
-  double along(int a, double x) const {
-    if (x >= upper_[a]) return x - length_[a];
-    if (x < lower_[a]) return x + length_[a];
-    return x;
+  // A double, or lanes of positions (see MinimumImage::along).
+  template <typename T> T along(int a, T x) const {
+    return x >= upper_[a] ? x - length_[a] : (x < lower_[a] ? x + length_[a] : x);
   }
 
 private:

@@ -132,7 +132,7 @@ private:
   std::vector<std::vector<Vec<D>>> thread_force_;   // per extra thread
   std::vector<std::vector<Spin<D>>> thread_torque_;
   std::vector<std::vector<Vec<D>>> thread_coulomb_force_; // per thread, Coulomb-only pairs; empty without charges
-  std::vector<std::vector<std::uint32_t>> thread_bonds_; // bond indices per thread
+  std::vector<std::vector<BondRun>> thread_bond_runs_; // the bonds of each thread, as chain runs
   std::uint64_t rebuilds_ = 0;
 };
 
