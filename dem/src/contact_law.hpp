@@ -132,9 +132,10 @@ inline ContactResponse<D> contact_response_for(const ContactFeatures& f, const C
 
 // The Coulombian ramp (eq. 3.4): magnitude kCoul * clamp(delta + delta*, 0, delta*), signed by the
 // product of the charges (+1 like charges: repulsive, -1 unlike: attractive).
-BENDERLAB_INLINE double coulomb_force(double overlap_m, double charge_product, double stiffness_n_m,
-                            double range_m) {
-  const double ramp = std::clamp(overlap_m + range_m, 0.0, range_m);
+// One pair (double) or four (Lanes).
+template <typename R>
+BENDERLAB_INLINE R coulomb_force(const R& overlap_m, const R& charge_product, double stiffness_n_m, double range_m) {
+  const R ramp = clamped(R(overlap_m + range_m), 0.0, range_m);
   return charge_product * stiffness_n_m * ramp;
 }
 

@@ -2,6 +2,7 @@
 
 #include "compiled_for.hpp"
 #include "contact_point.hpp"
+#include "lanes.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -10,11 +11,13 @@ namespace benderlab::dem {
 namespace {
 
 // A listed pair within reach, found by the first pass of pair_kernel.
+// The vector first: after the two indices it would start at byte 16 (its alignment), and the
+// entry would take 48 bytes instead of 32 for D = 2.
 template <int D> struct PairInReach {
-  std::uint32_t sphere;  // i
-  std::uint32_t listed;  // its index k in the neighbour list (partner j, history)
   Vec<D> separation_m;   // x_i - x_j, minimum image
   double distance_sq_m2;
+  std::uint32_t sphere;  // i
+  std::uint32_t listed;  // its index k in the neighbour list (partner j, history)
 };
 
 // Listed pairs per batch: the entries (8 kB each way for D = 2) stay in the L1 cache between passes.
@@ -29,7 +32,7 @@ constexpr std::uint32_t pairs_per_batch = 256;
 // force to both spheres in the sink: touching pairs of a batch in list order, then the others into
 // the sink's separate Coulomb-only sums, so each sum runs in list order whatever the batches.
 template <int D, bool Periodic, bool Tangential, bool Rolling, bool Charges>
-void pair_kernel(const PairLoop<D>& loop, ForceSink<D> sink) {
+BENDERLAB_INLINE void pair_loop(const PairLoop<D>& loop, ForceSink<D> sink) {
   const Particles<D>& p = *loop.particles;
   NeighbourList<D>& list = *loop.list;
   // Copies, not references: the force stores below could alias them and force reloads.
@@ -65,12 +68,12 @@ void pair_kernel(const PairLoop<D>& loop, ForceSink<D> sink) {
       const double touch = radius[i] + radius[j];
       const double distance_sq = d.squaredNorm();
       const bool touches = distance_sq < touch * touch;
-      touching[touching_count] = {i, k, d, distance_sq};
+      touching[touching_count] = {d, distance_sq, i, k};
       touching_count += static_cast<std::uint32_t>(touches);
       if constexpr (Charges) {
         const double reach = touch + range;
         const bool within = distance_sq < reach * reach;
-        coulomb_only[coulomb_count] = {i, k, d, distance_sq};
+        coulomb_only[coulomb_count] = {d, distance_sq, i, k};
         coulomb_count += static_cast<std::uint32_t>(within) & static_cast<std::uint32_t>(!touches);
       }
       // 1 or 0: a multiplication, not a branch (a pair that does not touch keeps no history)
@@ -101,7 +104,33 @@ void pair_kernel(const PairLoop<D>& loop, ForceSink<D> sink) {
         sink.torque[j] += r.torque_on_j;
       }
     }
-    for (std::uint32_t b = 0; b < coulomb_count; ++b) {
+    // Coulomb-only pairs: in 2-D four at a time for the square root and the division (the chain
+    // of latency a pair's force waits on), then added one by one in list order.
+    std::uint32_t b = 0;
+    if constexpr (Charges && D == 2) {
+      for (; b + lane_count <= coulomb_count; b += lane_count) {
+        Lanes distance_sq;
+        Lanes touch;
+        Lanes product;
+        for (int lane = 0; lane < lane_count; ++lane) {
+          const PairInReach<D>& pair = coulomb_only[b + static_cast<std::uint32_t>(lane)];
+          const std::uint32_t i = pair.sphere;
+          const std::uint32_t j = partner[pair.listed];
+          distance_sq[lane] = pair.distance_sq_m2;
+          touch[lane] = radius[i] + radius[j];
+          product[lane] = static_cast<double>(p.charge[i] * p.charge[j]);
+        }
+        const Lanes distance = square_root(distance_sq);
+        const Lanes scale = coulomb_force(Lanes(touch - distance), product, coulomb_k, range) / distance;
+        for (int lane = 0; lane < lane_count; ++lane) {
+          const PairInReach<D>& pair = coulomb_only[b + static_cast<std::uint32_t>(lane)];
+          const Vec<D> f = scale[lane] * pair.separation_m;
+          sink.coulomb_force[pair.sphere] += f;
+          sink.coulomb_force[partner[pair.listed]] -= f;
+        }
+      }
+    }
+    for (; b < coulomb_count; ++b) {
       const PairInReach<D>& pair = coulomb_only[b];
       const std::uint32_t i = pair.sphere;
       const std::uint32_t j = partner[pair.listed];
@@ -115,6 +144,18 @@ void pair_kernel(const PairLoop<D>& loop, ForceSink<D> sink) {
   }
 }
 
+template <int D, bool Periodic, bool Tangential, bool Rolling, bool Charges>
+void pair_kernel(const PairLoop<D>& loop, ForceSink<D> sink) {
+  pair_loop<D, Periodic, Tangential, Rolling, Charges>(loop, sink);
+}
+
+#ifdef BENDERLAB_LANES_AVX2
+template <bool Periodic, bool Tangential, bool Rolling, bool Charges>
+BENDERLAB_LANES_AVX2 void pair_kernel_avx2(const PairLoop<2>& loop, ForceSink<2> sink) {
+  pair_loop<2, Periodic, Tangential, Rolling, Charges>(loop, sink);
+}
+#endif
+
 // A history spring of contact k, or none when the law does not use it.
 template <int D> Vec<D>* spring_of(std::vector<Vec<D>>& springs, std::size_t k) {
   return springs.empty() ? nullptr : &springs[k];
@@ -123,6 +164,17 @@ template <int D> Vec<D>* spring_of(std::vector<Vec<D>>& springs, std::size_t k) 
 } // namespace
 
 template <int D> PairKernel<D> select_pair_kernel(bool periodic, const ContactFeatures& features) {
+#ifdef BENDERLAB_LANES_AVX2
+  if constexpr (D == 2) {
+    if (cpu_has_avx2()) {
+      return compiled_for(
+          []<bool Periodic, bool Tangential, bool Rolling, bool Charges>() {
+            return &pair_kernel_avx2<Periodic, Tangential, Rolling, Charges>;
+          },
+          periodic, features.tangential, features.rolling, features.charges);
+    }
+  }
+#endif
   return compiled_for(
       []<bool Periodic, bool Tangential, bool Rolling, bool Charges>() {
         return &pair_kernel<D, Periodic, Tangential, Rolling, Charges>;

@@ -8,6 +8,7 @@
 // same bit for bit.
 #include "benderlab/dem/geometry.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <cstring>
@@ -68,7 +69,8 @@ inline LaneVec2 cross(const Lanes& omega_y, const LaneVec2& r) { return {omega_y
 inline Lanes torque_of(const LaneVec2& r, const LaneVec2& f) { return r.z * f.x - r.x * f.z; }
 
 // The operations the law needs beyond arithmetic, for both kinds: a mask's "any lane", a choice
-// by mask, a square root and max(x, 0) (std::max's rule: x unless x < 0, so -0 and NaN pass).
+// by mask, a square root, a clamp and max(x, 0) (std::max's rule: x unless x < 0, so -0 and NaN
+// pass).
 inline bool any(bool m) { return m; }
 inline bool any(const LaneMask& m) {
   bool set = false;
@@ -92,6 +94,11 @@ inline Lanes square_root(const Lanes& v) {
   Lanes r;
   for (int k = 0; k < lane_count; ++k) r[k] = std::sqrt(v[k]);
   return r;
+}
+// std::clamp's rule: low if v < low, else high if high < v, else v.
+inline double clamped(double v, double low, double high) { return std::clamp(v, low, high); }
+inline Lanes clamped(const Lanes& v, double low, double high) {
+  return v < low ? filled<Lanes>(low) : (high < v ? filled<Lanes>(high) : v);
 }
 inline double at_least_zero(double v) { return v < 0.0 ? 0.0 : v; }
 inline Lanes at_least_zero(const Lanes& v) { return v < 0.0 ? Lanes{} : v; }
