@@ -65,8 +65,9 @@ BENDERLAB_INLINE bool one_bond(const BondInputs<D>& in, const BondLoop<D>& loop,
 }
 
 // What a chain's last bond so far owes its second sphere, which the next bond of the chain also
-// touches: that sphere's sum must take the two in bond order, as one_bond would. Kept negated, so
-// that "nothing yet" is +0 and x - 0 is x, also for x = -0.
+// touches: that sphere's sum must take the two in bond order, as one_bond would. Both are kept as
+// what that sphere subtracts (the force on the first sphere, minus the torque on the second), so
+// that "nothing yet" is +0, and x - 0 is x, also for x = -0.
 struct ChainCarry {
   double force_x = 0.0; // the last bond's force on its first sphere (its second gets minus that)
   double force_z = 0.0;

@@ -2,8 +2,10 @@
 
 #include "dem/dem_scenes.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 using namespace dem_test;
 
@@ -106,4 +108,39 @@ TEST_CASE("repulsion slows the approach and attraction speeds it as the ramp pre
     CHECK(repelled > neutral);
     CHECK(attracted < neutral);
   }
+}
+
+// The pair loop takes Coulomb-only pairs four at a time (dem/src/lanes.hpp): a charged gas in which
+// nothing touches must get, sphere by sphere, the force of a plain sum of eq. 3.4 over all pairs.
+TEST_CASE("the Coulombian forces of a charged gas are the direct sum over all pairs", "[dem][coulomb]") {
+  InteractionParameters p = thesis_table_3_1(0.5, 0.0);
+  const SceneState<2> scene = walled_gas(p, 24, 0.0, true);
+  System<2> system(scene, {});
+  const Particles<2>& q = system.particles();
+  const std::size_t n = q.size();
+  std::vector<Vec<2>> expected(n, Vec<2>::Zero());
+  int in_range = 0;
+  int touching = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t j = i + 1; j < n; ++j) {
+      const Vec<2> d = q.position[i] - q.position[j];
+      const double distance = d.norm();
+      const double gap = distance - q.radius[i] - q.radius[j];
+      touching += gap < 0.0 ? 1 : 0;
+      if (!(gap < p.coulomb.range_m)) continue;
+      const double product = static_cast<double>(q.charge[i] * q.charge[j]);
+      in_range += product != 0.0 ? 1 : 0;
+      const double magnitude = product * p.coulomb.stiffness_n_m * std::clamp(p.coulomb.range_m - gap, 0.0, p.coulomb.range_m);
+      expected[i] += magnitude / distance * d;
+      expected[j] -= magnitude / distance * d;
+    }
+  }
+  REQUIRE(touching == 0);
+  REQUIRE(in_range > 100); // many Coulomb-only pairs: whole blocks of four and remainders
+  double largest = 0.0;
+  for (const Vec<2>& f : expected) largest = std::max(largest, f.norm());
+  int off = 0;
+  for (std::size_t i = 0; i < n; ++i) off += (q.force[i] - expected[i]).norm() <= 1e-12 * largest ? 0 : 1;
+  CHECK(off == 0);
+  CHECK(largest > 0.1 * p.coulomb.stiffness_n_m * p.coulomb.range_m);
 }

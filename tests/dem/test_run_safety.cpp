@@ -72,6 +72,18 @@ TEST_CASE("a bond torn apart stops the run instead of breaking the rod silently"
   CHECK_THROWS_WITH(system.run(1000), Catch::Contains("bond 0") && Catch::Contains("separated"));
 }
 
+TEST_CASE("a bond torn inside a rod's chain is named, though its rod's bonds go four at a time", "[dem][stability]") {
+  SceneState<2> s;
+  s.parameters = thesis_table_3_1(0.0, 0.0);
+  add_rod(RodSpec<2>{}, s.particles, s.bonds);
+  // Spheres 0-6 one way, 7-18 the other: only bond 6 (sphere 6 to 7) is stretched.
+  for (std::size_t k = 0; k < s.particles.size(); ++k) s.particles.velocity[k].x() = k <= 6 ? -1000.0 : 1000.0;
+  SystemSettings settings;
+  settings.skin_m = 2e-6;
+  System<2> system(s, settings);
+  CHECK_THROWS_WITH(system.run(1000), Catch::Contains("bond 6 between spheres 6 and 7") && Catch::Contains("separated"));
+}
+
 TEST_CASE("a scene runs only the contact-law parts it uses", "[dem][features]") {
   const System<2> plain(head_on_pair<2>(table_3_1_normal_only(), table_radius_m, 0.0), {});
   CHECK(plain.sphere_features() == ContactFeatures{false, false, false});
