@@ -1,7 +1,8 @@
 #pragma once
-// Four pseudo-2-D contacts side by side, for the bond loop. One bond's law is a chain of dependent
-// operations (a square root, a division, the caps) and one bond after another leaves the CPU
-// waiting on it; four bonds in the lanes of one register run it at the cost of one. The contact law
+// Four pseudo-2-D contacts (or spheres) side by side, for the bond loop, the Coulomb-only pairs and
+// the Verlet passes. One bond's law is a chain of dependent operations (a square root, a division,
+// the caps) and one bond after another leaves the CPU waiting on it; four bonds in the lanes of
+// one register run it at the cost of one. The contact law
 // is written once (contact_law.hpp) over a "kind" of values: OneContact<D> (double, Eigen vectors)
 // or BondLanes (these types). Each lane does exactly the arithmetic of the one-contact law, in the
 // same order (the engine is compiled without floating-point contraction), so its results are the

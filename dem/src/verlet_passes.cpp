@@ -27,22 +27,28 @@ template <int D> BENDERLAB_INLINE double squared_move(const Vec<D>& velocity, do
   return move_sq;
 }
 
-// One sphere of kick_and_drift_range; returns its squared drift since the rebuild.
+// One sphere of kick_and_drift_range: its squared move this step and drift since the rebuild.
+struct SphereDrift {
+  double move_sq;
+  double drift_sq;
+};
 template <int D>
-BENDERLAB_INLINE double kick_and_drift_sphere(const VerletArrays<D>& s, std::size_t i, double dt, double half,
-                                              const BoxWrap<D>& wrap, const MinimumImage<D>& image) {
+BENDERLAB_INLINE SphereDrift kick_and_drift_sphere(const VerletArrays<D>& s, std::size_t i, double dt, double half,
+                                                   const BoxWrap<D>& wrap, const MinimumImage<D>& image) {
   const double kick = half * s.inverse_mass[i];
-  double drift_sq = 0.0;
+  SphereDrift out{0.0, 0.0};
   for (int a = 0; a < D; ++a) {
     const double v = s.velocity[i][a] + kick * s.force[i][a];
     s.velocity[i][a] = v;
-    const double x = wrap.along(a, s.position[i][a] + dt * v);
+    const double move = dt * v;
+    out.move_sq += move * move;
+    const double x = wrap.along(a, s.position[i][a] + move);
     s.position[i][a] = x;
     const double d = image.along(a, x - s.reference_position[i][a]);
-    drift_sq += d * d;
+    out.drift_sq += d * d;
   }
   half_kick_spin<D>(s.spin[i], half * s.inverse_inertia[i], s.torque[i]);
-  return drift_sq;
+  return out;
 }
 
 template <int D> BENDERLAB_INLINE void half_kick_sphere(const VerletArrays<D>& s, std::size_t i, double half) {
@@ -99,9 +105,9 @@ BENDERLAB_INLINE DriftOutcome kick_and_drift_loop(VerletArrays<D> s, std::int64_
   }
   for (; k < end; ++k) {
     const auto i = static_cast<std::size_t>(k);
-    const double drift_sq = kick_and_drift_sphere<D>(s, i, dt, half, wrap, image);
-    bad = bad || !(squared_move<D>(s.velocity[i], dt) <= step_limit_sq);
-    outcome.largest_drift_sq_m2 = std::max(outcome.largest_drift_sq_m2, drift_sq);
+    const SphereDrift sphere = kick_and_drift_sphere<D>(s, i, dt, half, wrap, image);
+    bad |= !(sphere.move_sq <= step_limit_sq);
+    outcome.largest_drift_sq_m2 = std::max(outcome.largest_drift_sq_m2, sphere.drift_sq);
   }
   if (bad) outcome.first_bad = std::min(outcome.first_bad, first_bad_move<D>(s, first, end, dt, step_limit_sq));
   return outcome;
