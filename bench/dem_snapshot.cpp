@@ -24,6 +24,7 @@ void BM_snapshot_steps(benchmark::State& state, const std::string& file) {
   Snapshot<2> snapshot = read_snapshot<2>(file);
   snapshot.settings.threads = static_cast<int>(state.range(0));
   System<2> system(snapshot.state, snapshot.settings);
+  system.set_far_coulomb_interval(static_cast<std::uint32_t>(state.range(1)));
   for (auto _ : state) system.run(steps_per_iteration);
   const double particle_steps = static_cast<double>(state.iterations()) * static_cast<double>(steps_per_iteration) *
                                 static_cast<double>(system.particles().size());
@@ -46,9 +47,8 @@ int main(int argc, char** argv) {
   const std::string file = argv[1];
   // Real time: with 2 threads the main thread's CPU time would count only half the work.
   benchmark::RegisterBenchmark("snapshot_steps", BM_snapshot_steps, file)
-      ->ArgName("threads")
-      ->Arg(1)
-      ->Arg(2)
+      ->ArgNames({"threads", "far_every"})
+      ->ArgsProduct({{1, 2}, {1, 8}})
       ->UseRealTime()
       ->Unit(benchmark::kMillisecond)
       ->ComputeStatistics("min", smallest);

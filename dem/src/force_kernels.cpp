@@ -23,16 +23,20 @@ template <int D> struct PairInReach {
 // Listed pairs per batch: the entries (8 kB each way for D = 2) stay in the L1 cache between passes.
 constexpr std::uint32_t pairs_per_batch = 256;
 
-// Two passes over batches of listed pairs. The first sorts the pairs into touching ones and, with
-// charges, ones within the Coulombian range only, and clears the history of all that do not touch,
-// without a branch on the data: whether a listed pair touches is a coin toss in a dense packing,
-// and branches on it (and on the end of each sphere's short list) were mispredicted about twice
-// per sphere and step (cachegrind's branch model: 3.8 M -> 0.5 M on the 5,700-sphere granular
-// comparison). The second pass applies the law to each class in a flat loop. Each pair adds its
-// force to both spheres in the sink: touching pairs of a batch in list order, then the others into
-// the sink's separate Coulomb-only sums, so each sum runs in list order whatever the batches.
-template <int D, bool Periodic, bool Tangential, bool Rolling, bool Charges>
+// Two passes over batches of listed pairs: all of them (AllPairs), or only the near ones, those
+// that may touch, at the steps between the impulses of the Coulombian forces of pairs that do not
+// touch (System::set_far_coulomb_interval). The first pass sorts the pairs into touching ones
+// and, with charges and AllPairs, ones within the Coulombian range only, and clears the history
+// of all that do not touch, without a branch on the data: whether a listed pair touches is a coin
+// toss in a dense packing, and branches on it (and on the end of each sphere's short list) were
+// mispredicted about twice per sphere and step (cachegrind's branch model: 3.8 M -> 0.5 M on the
+// 5,700-sphere granular comparison). The second pass applies the law to each class in a flat loop.
+// Each pair adds its force to both spheres in the sink: touching pairs of a batch in list order,
+// then the others into the sink's separate Coulomb-only sums, so each sum runs in list order
+// whatever the batches.
+template <int D, bool Periodic, bool Tangential, bool Rolling, bool Charges, bool AllPairs>
 BENDERLAB_INLINE void pair_loop(const PairLoop<D>& loop, ForceSink<D> sink) {
+  constexpr bool coulomb_only_pairs = Charges && AllPairs;
   const Particles<D>& p = *loop.particles;
   NeighbourList<D>& list = *loop.list;
   // Copies, not references: the force stores below could alias them and force reloads.
@@ -47,20 +51,22 @@ BENDERLAB_INLINE void pair_loop(const PairLoop<D>& loop, ForceSink<D> sink) {
   const Vec<D>* const velocity = p.velocity.data();
   const Spin<D>* const spin = p.angular_velocity.data();
   const double* const radius = p.radius.data();
-  const std::uint32_t* const first = list.first.data();
+  const std::uint32_t* const near = list.near.data();
   const std::uint32_t* const partner = list.partner.data();
   const std::uint32_t* const owner = list.owner.data();
 
   PairInReach<D> touching[pairs_per_batch];
-  PairInReach<D> coulomb_only[Charges ? pairs_per_batch : 1];
+  PairInReach<D> coulomb_only[coulomb_only_pairs ? pairs_per_batch : 1];
+  const std::uint32_t* const first = AllPairs ? list.first.data() : list.near_first.data();
   const std::uint32_t pairs_end = first[loop.end_sphere];
   for (std::uint32_t batch_first = first[loop.first_sphere]; batch_first < pairs_end;
        batch_first += pairs_per_batch) {
-    // Pass 1: the next listed pairs in list order.
+    // Pass 1: the next pairs in list order.
     const std::uint32_t batch_end = std::min(pairs_end, batch_first + pairs_per_batch);
     std::uint32_t touching_count = 0;
     std::uint32_t coulomb_count = 0;
-    for (std::uint32_t k = batch_first; k < batch_end; ++k) {
+    for (std::uint32_t m = batch_first; m < batch_end; ++m) {
+      const std::uint32_t k = AllPairs ? m : near[m];
       const std::uint32_t i = owner[k];
       const std::uint32_t j = partner[k];
       Vec<D> d = position[i] - position[j];
@@ -70,7 +76,7 @@ BENDERLAB_INLINE void pair_loop(const PairLoop<D>& loop, ForceSink<D> sink) {
       const bool touches = distance_sq < touch * touch;
       touching[touching_count] = {d, distance_sq, i, k};
       touching_count += static_cast<std::uint32_t>(touches);
-      if constexpr (Charges) {
+      if constexpr (coulomb_only_pairs) {
         const double reach = touch + range;
         const bool within = distance_sq < reach * reach;
         coulomb_only[coulomb_count] = {d, distance_sq, i, k};
@@ -107,7 +113,7 @@ BENDERLAB_INLINE void pair_loop(const PairLoop<D>& loop, ForceSink<D> sink) {
     // Coulomb-only pairs: in 2-D four at a time for the square root and the division (the chain
     // of latency a pair's force waits on), then added one by one in list order.
     std::uint32_t b = 0;
-    if constexpr (Charges && D == 2) {
+    if constexpr (coulomb_only_pairs && D == 2) {
       for (; b + lane_count <= coulomb_count; b += lane_count) {
         Lanes distance_sq;
         Lanes touch;
@@ -144,15 +150,15 @@ BENDERLAB_INLINE void pair_loop(const PairLoop<D>& loop, ForceSink<D> sink) {
   }
 }
 
-template <int D, bool Periodic, bool Tangential, bool Rolling, bool Charges>
+template <int D, bool Periodic, bool Tangential, bool Rolling, bool Charges, bool AllPairs>
 void pair_kernel(const PairLoop<D>& loop, ForceSink<D> sink) {
-  pair_loop<D, Periodic, Tangential, Rolling, Charges>(loop, sink);
+  pair_loop<D, Periodic, Tangential, Rolling, Charges, AllPairs>(loop, sink);
 }
 
 #ifdef BENDERLAB_LANES_AVX2
-template <bool Periodic, bool Tangential, bool Rolling, bool Charges>
+template <bool Periodic, bool Tangential, bool Rolling, bool Charges, bool AllPairs>
 BENDERLAB_LANES_AVX2 void pair_kernel_avx2(const PairLoop<2>& loop, ForceSink<2> sink) {
-  pair_loop<2, Periodic, Tangential, Rolling, Charges>(loop, sink);
+  pair_loop<2, Periodic, Tangential, Rolling, Charges, AllPairs>(loop, sink);
 }
 #endif
 
@@ -163,23 +169,25 @@ template <int D> Vec<D>* spring_of(std::vector<Vec<D>>& springs, std::size_t k) 
 
 } // namespace
 
-template <int D> PairKernel<D> select_pair_kernel(bool periodic, const ContactFeatures& features) {
+// Without charges the near pairs are all the listed pairs (the list reaches the skin only), and
+// the AllPairs instance serves both.
+template <int D> PairKernel<D> select_pair_kernel(bool periodic, const ContactFeatures& features, bool all_pairs) {
 #ifdef BENDERLAB_LANES_AVX2
   if constexpr (D == 2) {
     if (cpu_has_avx2()) {
       return compiled_for(
-          []<bool Periodic, bool Tangential, bool Rolling, bool Charges>() {
-            return &pair_kernel_avx2<Periodic, Tangential, Rolling, Charges>;
+          []<bool Periodic, bool Tangential, bool Rolling, bool Charges, bool AllPairs>() {
+            return &pair_kernel_avx2<Periodic, Tangential, Rolling, Charges, AllPairs || !Charges>;
           },
-          periodic, features.tangential, features.rolling, features.charges);
+          periodic, features.tangential, features.rolling, features.charges, all_pairs);
     }
   }
 #endif
   return compiled_for(
-      []<bool Periodic, bool Tangential, bool Rolling, bool Charges>() {
-        return &pair_kernel<D, Periodic, Tangential, Rolling, Charges>;
+      []<bool Periodic, bool Tangential, bool Rolling, bool Charges, bool AllPairs>() {
+        return &pair_kernel<D, Periodic, Tangential, Rolling, Charges, AllPairs || !Charges>;
       },
-      periodic, features.tangential, features.rolling, features.charges);
+      periodic, features.tangential, features.rolling, features.charges, all_pairs);
 }
 
 template <int D>
@@ -211,8 +219,8 @@ void add_wall_forces(const Particles<D>& p, const ContactParameters& contact,
   }
 }
 
-template PairKernel<2> select_pair_kernel<2>(bool, const ContactFeatures&);
-template PairKernel<3> select_pair_kernel<3>(bool, const ContactFeatures&);
+template PairKernel<2> select_pair_kernel<2>(bool, const ContactFeatures&, bool);
+template PairKernel<3> select_pair_kernel<3>(bool, const ContactFeatures&, bool);
 template void add_wall_forces(const Particles<2>&, const ContactParameters&, const ContactFeatures&, double,
                               std::vector<Wall<2>>&, std::vector<WallContacts<2>>&, double, ForceSink<2>);
 template void add_wall_forces(const Particles<3>&, const ContactParameters&, const ContactFeatures&, double,

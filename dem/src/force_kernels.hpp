@@ -39,7 +39,9 @@ template <int D> struct PairLoop {
 
 template <int D> using PairKernel = void (*)(const PairLoop<D>&, ForceSink<D>);
 
-template <int D> PairKernel<D> select_pair_kernel(bool periodic, const ContactFeatures& features);
+// all_pairs: every listed pair, with the Coulomb-only forces into ForceSink::coulomb_force;
+// otherwise the near pairs (NeighbourList::near) and no Coulomb-only forces.
+template <int D> PairKernel<D> select_pair_kernel(bool periodic, const ContactFeatures& features, bool all_pairs);
 
 template <int D>
 void add_wall_forces(const Particles<D>& particles, const ContactParameters& contact,

@@ -59,20 +59,29 @@ void build_neighbour_list(const Box<D>& box, const Particles<D>& particles,
 
   NeighbourList<D> built;
   built.first.assign(n + 1, 0);
+  built.near_first.assign(n + 1, 0);
   std::vector<std::uint32_t> found;
   for (std::size_t i = 0; i < n; ++i) {
     found.clear();
     const Vec<D>& xi = particles.position[i];
+    const auto separation_sq = [&](std::uint32_t j) {
+      return minimum_image(box, Vec<D>(xi - particles.position[j])).squaredNorm();
+    };
     grid.for_each_neighbour_cell(xi, [&](std::uint32_t j) {
       if (j <= i || same_rod(particles.rod[i], particles.rod[j])) return;
-      const Vec<D> d = minimum_image(box, Vec<D>(xi - particles.position[j]));
       const double limit = particles.radius[i] + particles.radius[j] + reach;
-      if (d.squaredNorm() < limit * limit) found.push_back(j);
+      if (separation_sq(j) < limit * limit) found.push_back(j);
     });
     std::sort(found.begin(), found.end());
-    built.partner.insert(built.partner.end(), found.begin(), found.end());
-    built.owner.insert(built.owner.end(), found.size(), static_cast<std::uint32_t>(i));
+    for (const std::uint32_t j : found) {
+      const auto k = static_cast<std::uint32_t>(built.partner.size());
+      built.partner.push_back(j);
+      built.owner.push_back(static_cast<std::uint32_t>(i));
+      const double touch_by_skin = particles.radius[i] + particles.radius[j] + settings.skin_m;
+      if (separation_sq(j) < touch_by_skin * touch_by_skin) built.near.push_back(k);
+    }
     built.first[i + 1] = static_cast<std::uint32_t>(built.partner.size());
+    built.near_first[i + 1] = static_cast<std::uint32_t>(built.near.size());
   }
   carry_history(list, built, settings.keep_tangential_history, settings.keep_rolling_history);
   list = std::move(built);

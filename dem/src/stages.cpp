@@ -189,6 +189,22 @@ StageReport relax(System<2>& system, const RelaxationSettings& settings, const S
 
 namespace {
 
+// The far-Coulomb interval of a stage, and the one before it back when the stage ends.
+class FarCoulombIntervalForStage {
+public:
+  FarCoulombIntervalForStage(System<2>& system, std::uint32_t steps)
+      : system_(system), before_(system.far_coulomb_interval()) {
+    system.set_far_coulomb_interval(steps);
+  }
+  ~FarCoulombIntervalForStage() { system_.set_far_coulomb_interval(before_); }
+  FarCoulombIntervalForStage(const FarCoulombIntervalForStage&) = delete;
+  FarCoulombIntervalForStage& operator=(const FarCoulombIntervalForStage&) = delete;
+
+private:
+  System<2>& system_;
+  std::uint32_t before_;
+};
+
 // Shared by loading (direction +1, the top wall moves down) and unloading (-1).
 StageReport move_top_wall_to_stress(System<2>& system, const OneDimensionalSettings& settings,
                                     const StageProgress& progress, double direction) {
@@ -214,6 +230,7 @@ StageReport move_top_wall_to_stress(System<2>& system, const OneDimensionalSetti
                                 number_text(start + 0.0) + " Pa (" + which + " of the top and bottom walls)");
   }
   system.set_background_damping(settings.background_damping_kg_s);
+  const FarCoulombIntervalForStage far_coulomb(system, settings.far_coulomb_every_steps);
   set_wall_speeds(system, direction * settings.wall_step_m / system.time_step_s(), 0.0);
 
   ProgressMeter meter(progress);

@@ -113,6 +113,28 @@ template <int D> void System<D>::set_background_damping(double kg_s) {
   state_.parameters = changed;
 }
 
+template <int D> void System<D>::set_far_coulomb_interval(std::uint32_t steps) {
+  check_far_coulomb_interval(steps);
+  far_coulomb_every_steps_ = steps;
+}
+
+template <int D> void System<D>::check_far_coulomb_interval(std::uint32_t steps) const {
+  if (steps < 1) throw std::invalid_argument("far Coulombian forces: the interval must be at least 1 step, got 0");
+  if (steps > 1 && sphere_features_.charges) {
+    const auto ramp = std::find_if(time_step_.interactions.begin(), time_step_.interactions.end(),
+                                   [](const InteractionStiffness& e) { return e.name == "Coulombian ramp"; });
+    const double limit_s = far_interval_fraction * ramp->collision_time_s;
+    const double interval_s = static_cast<double>(steps) * time_step_.time_step_s;
+    if (interval_s > limit_s) {
+      std::ostringstream msg;
+      msg << "far Coulombian forces every " << steps << " steps: " << interval_s << " s is more than "
+          << far_interval_fraction << " x the collision time of the Coulombian ramp (" << ramp->collision_time_s
+          << " s); at most " << static_cast<std::uint64_t>(limit_s / time_step_.time_step_s) << " steps";
+      throw std::invalid_argument(msg.str());
+    }
+  }
+}
+
 template <int D> void System<D>::validate_scene() const {
   const SceneState<D>& s = state_;
   require_sizes(s.particles);
@@ -213,7 +235,12 @@ template <int D> void System<D>::compute_forces() {
     std::fill(force.begin(), force.end(), Vec<D>::Zero());
     std::fill(torque.begin(), torque.end(), zero_spin<D>());
   };
-  const PairKernel<D> kernel = select_pair_kernel<D>(state_.box.any_periodic(), sphere_features_);
+  // The Coulombian forces of pairs that do not touch come as impulses: every
+  // far_coulomb_every_steps_ steps, that many times the force (docs/dem-engine.md). Between
+  // impulses only the near pairs are visited.
+  const bool charges = !thread_coulomb_force_.empty();
+  const bool impulse = charges && state_.step % far_coulomb_every_steps_ == 0;
+  const PairKernel<D> kernel = select_pair_kernel<D>(state_.box.any_periodic(), sphere_features_, impulse);
   const BondKernel<D> bond_kernel = select_bond_kernel<D>(state_.box.any_periodic(), sphere_features_);
   const auto n = static_cast<std::uint32_t>(p.size());
   const int threads = settings_.threads;
@@ -229,27 +256,27 @@ template <int D> void System<D>::compute_forces() {
                         state_.bond_tangential_spring_m.data(), state_.bond_rolling_spring_m.data(), dt},
                        sink);
   };
-  const bool charges = !thread_coulomb_force_.empty();
   const auto coulomb_sums = [&](std::uint32_t t) {
-    if (!charges) return static_cast<Vec<D>*>(nullptr);
+    if (!impulse) return static_cast<Vec<D>*>(nullptr);
     std::vector<Vec<D>>& sums = thread_coulomb_force_[t];
     std::fill(sums.begin(), sums.end(), Vec<D>::Zero());
     return sums.data();
   };
   // Then, sphere by sphere, in a fixed order: the other threads' sums and every thread's
-  // Coulomb-only sums (thread 0's first), and the background drag -c v.
+  // Coulomb-only sums (thread 0's first, times the impulse's steps), and the background drag -c v.
   const double background = state_.parameters.background_damping_kg_s;
+  const double impulse_steps = static_cast<double>(far_coulomb_every_steps_);
   const auto finish_spheres = [&](std::uint32_t first, std::uint32_t end) {
     Vec<D>* const force = p.force.data();
     Spin<D>* const torque = p.torque.data();
     const Vec<D>* const velocity = p.velocity.data();
-    const Vec<D>* const coulomb = charges ? thread_coulomb_force_[0].data() : nullptr;
+    const Vec<D>* const coulomb = impulse ? thread_coulomb_force_[0].data() : nullptr;
     for (std::uint32_t i = first; i < end; ++i) {
       Vec<D> f = force[i];
-      if (charges) f += coulomb[i];
+      if (impulse) f += impulse_steps * coulomb[i];
       for (std::size_t extra = 0; extra < thread_force_.size(); ++extra) {
         f += thread_force_[extra][i];
-        if (charges) f += thread_coulomb_force_[extra + 1][i];
+        if (impulse) f += impulse_steps * thread_coulomb_force_[extra + 1][i];
         torque[i] += thread_torque_[extra][i];
       }
       if (background > 0.0) f -= background * velocity[i];

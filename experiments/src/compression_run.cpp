@@ -177,7 +177,14 @@ public:
   Runner(const CompressionScene& scene, System<2>& system, CompressionResult& result,
          const CompressionProgress& progress, const MilestoneCallback& on_milestone, const CompressionControl& control)
       : scene_(scene), system_(system), result_(result), recorder_(scene.record_every_steps, result.records),
-        progress_(progress), on_milestone_(on_milestone), control_(control), plan_(plan_stages(scene)) {}
+        progress_(progress), on_milestone_(on_milestone), control_(control), plan_(plan_stages(scene)) {
+    // Before any stage runs: the limit depends on the specimen's masses and time step.
+    try {
+      system.check_far_coulomb_interval(scene.oedometer.far_coulomb_every_steps);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(scene.file.string() + ": [oedometer] far_coulomb_every_steps: " + e.what());
+    }
+  }
 
   std::size_t stages() const { return plan_.size(); }
 

@@ -52,10 +52,14 @@ OedometerLeg read_leg(StrictTable& t, const std::vector<OedometerLeg>& before) {
 }
 
 void read_oedometer(StrictTable& t, CompressionScene& scene) {
-  t.take_only({"wall_step_m", "background_damping_kg_s", "max_steps", "free_wall_steps", "path", "hold_points_pa"});
+  t.take_only({"wall_step_m", "background_damping_kg_s", "far_coulomb_every_steps", "max_steps", "free_wall_steps",
+               "path", "hold_points_pa"});
   dem::OneDimensionalSettings& s = scene.oedometer;
   s.wall_step_m = positive_or(t, "wall_step_m", s.wall_step_m);
   s.background_damping_kg_s = non_negative_or(t, "background_damping_kg_s", s.background_damping_kg_s);
+  const std::uint64_t far_every = optional_count(t, "far_coulomb_every_steps", s.far_coulomb_every_steps);
+  if (far_every > 1000) t.fail("far_coulomb_every_steps", "must be at most 1000, found " + std::to_string(far_every));
+  s.far_coulomb_every_steps = static_cast<std::uint32_t>(far_every);
   s.max_steps = optional_count(t, "max_steps", s.max_steps);
   s.free_wall_steps = optional_count(t, "free_wall_steps", s.free_wall_steps);
   if (!t.has("path")) t.fail_here("path missing (required): [{ load_to_pa = ... }, { unload_to_pa = ... }, ...]");

@@ -23,6 +23,12 @@ template <int D> struct NeighbourList {
   // Contact history per pair, sized only when the contact law uses it.
   std::vector<Vec<D>> tangential_spring_m;
   std::vector<Vec<D>> rolling_spring_m;
+  // The pairs that may touch before the next rebuild: surfaces closer than the skin at the
+  // rebuild (a pair's separation changes by less than the skin before the list is rebuilt, so
+  // the others never touch: only the Coulombian force reaches them). Their indices k in list
+  // order, those of sphere i at near[near_first[i] .. near_first[i+1]).
+  std::vector<std::uint32_t> near_first;
+  std::vector<std::uint32_t> near;
 
   std::size_t pair_count() const { return partner.size(); }
 };

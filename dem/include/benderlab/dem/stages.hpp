@@ -115,6 +115,10 @@ struct OneDimensionalSettings {
   double target_stress_pa = 0.0;
   double wall_step_m = 1.6e-11;               // top wall travel per time step (thesis: 1.6e-5 um)
   double background_damping_kg_s = 3.16e-10;  // Table 3.1
+  // Coulombian forces of pairs that do not touch as an impulse every this many steps
+  // (System::set_far_coulomb_interval; 1: every step). The stage sets it and restores the
+  // previous value when it ends.
+  std::uint32_t far_coulomb_every_steps = 1;
   std::uint64_t progress_interval_steps = 1000;
   std::uint64_t max_steps = 500'000'000;
   // Unloading also stops once the top wall has touched nothing for this many steps in a row: a

@@ -93,6 +93,18 @@ public:
   // unstable.
   void set_background_damping(double kg_s);
 
+  // The Coulombian forces of pairs that do not touch only every `steps` steps, as an impulse of
+  // `steps` times the force (impulse multiple time stepping, as r-RESPA); between impulses only
+  // the pairs that may touch (NeighbourList::near) are visited. In a dense clay most listed pairs
+  // are out of touch, and their force is the soft Coulombian ramp. 1 (the default) computes every
+  // force at every step. Throws std::invalid_argument for 0, or (with charges) for an interval
+  // longer than far_interval_fraction of the Coulombian ramp's collision time.
+  void set_far_coulomb_interval(std::uint32_t steps);
+  // Throws as set_far_coulomb_interval would, changing nothing.
+  void check_far_coulomb_interval(std::uint32_t steps) const;
+  std::uint32_t far_coulomb_interval() const { return far_coulomb_every_steps_; }
+  static constexpr double far_interval_fraction = 0.1;
+
   // A homogeneous strain increment of the periodic box (docs/periodic-cell.md): each axis a is
   // stretched by strain[a] (dL / L; negative compresses) about the box centre, and every rod, or
   // lone sphere, is moved rigidly with the affine displacement at its centre of mass, so bonds are
@@ -132,6 +144,7 @@ private:
   std::vector<std::vector<Vec<D>>> thread_force_;   // per extra thread
   std::vector<std::vector<Spin<D>>> thread_torque_;
   std::vector<std::vector<Vec<D>>> thread_coulomb_force_; // per thread, Coulomb-only pairs; empty without charges
+  std::uint32_t far_coulomb_every_steps_ = 1;
   std::vector<std::vector<BondRun>> thread_bond_runs_; // the bonds of each thread, as chain runs
   std::uint64_t rebuilds_ = 0;
 };
