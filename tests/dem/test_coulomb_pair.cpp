@@ -144,3 +144,54 @@ TEST_CASE("the Coulombian forces of a charged gas are the direct sum over all pa
   CHECK(off == 0);
   CHECK(largest > 0.1 * p.coulomb.stiffness_n_m * p.coulomb.range_m);
 }
+
+// Impulse multiple time stepping (System::set_far_coulomb_interval): the Coulombian force of a pair
+// that does not touch comes every N steps as N times the force. The ramp is soft next to the
+// contact (kCoul = 10 N/m against kn = 1e6 N/m), so the contact times stay those of the ramp.
+TEST_CASE("Coulombian impulses every N steps keep the ramp's contact times", "[dem][coulomb]") {
+  const double speed = 10.0;
+  const double gap = 2.5;
+  const double range = 1.0;
+  const InteractionParameters p = appendix_b(10.0 * range, range);
+  const double w = std::sqrt(10.0 / 0.5);
+  const double entering = (gap - range) / speed;
+  const auto contact_time_every = [&](std::uint32_t steps, std::int8_t qb) {
+    System<2> system(pair_at(p, -gap, speed, 1, qb), {});
+    system.set_far_coulomb_interval(steps);
+    double previous = overlap_of_pair(system);
+    while (system.time_s() < 10.0) {
+      system.step();
+      const double overlap = overlap_of_pair(system);
+      if (overlap > 0.0) return system.time_s() - system.time_step_s() * overlap / (overlap - previous);
+      previous = overlap;
+    }
+    return -1.0;
+  };
+  for (std::uint32_t steps : {8u, 50u}) {
+    const double repelled = contact_time_every(steps, 1);
+    const double attracted = contact_time_every(steps, -1);
+    CHECK(repelled == Approx(entering + std::asin(w * range / speed) / w).epsilon(1e-3));
+    CHECK(attracted == Approx(entering + std::asinh(w * range / speed) / w).epsilon(1e-3));
+    // The impulses are in effect: another integration than one force per step.
+    CHECK(repelled != contact_time_every(1, 1));
+    CHECK(attracted != contact_time_every(1, -1));
+  }
+}
+
+TEST_CASE("the Coulombian impulse interval is refused at 0 and beyond a tenth of the ramp's collision time",
+          "[dem][coulomb]") {
+  System<2> system(pair_at(appendix_b(10.0, 1.0), -2.5, 0.0, 1, -1), {});
+  const TimeStepChoice& choice = system.time_step();
+  const auto ramp = std::find_if(choice.interactions.begin(), choice.interactions.end(),
+                                 [](const InteractionStiffness& e) { return e.name == "Coulombian ramp"; });
+  REQUIRE(ramp != choice.interactions.end());
+  const auto most = static_cast<std::uint32_t>(0.1 * ramp->collision_time_s / system.time_step_s());
+  REQUIRE(most > 100);
+  CHECK_THROWS_WITH(system.set_far_coulomb_interval(0), Catch::Contains("at least 1 step"));
+  CHECK_THROWS_WITH(system.set_far_coulomb_interval(most + 1),
+                    Catch::Contains("collision time of the Coulombian ramp") &&
+                        Catch::Contains("at most " + std::to_string(most) + " steps"));
+  CHECK(system.far_coulomb_interval() == 1); // refused: nothing changed
+  system.set_far_coulomb_interval(most);
+  CHECK(system.far_coulomb_interval() == most);
+}

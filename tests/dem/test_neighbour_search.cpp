@@ -33,6 +33,20 @@ std::vector<std::pair<std::uint32_t, std::uint32_t>> listed_pairs(const Neighbou
   return pairs;
 }
 
+// The near pairs, those that may touch before the next rebuild, sphere by sphere as near_first says.
+template <int D>
+std::vector<std::pair<std::uint32_t, std::uint32_t>> near_pairs(const NeighbourList<D>& list) {
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;
+  for (std::uint32_t i = 0; i + 1 < list.near_first.size(); ++i) {
+    for (std::uint32_t m = list.near_first[i]; m < list.near_first[i + 1]; ++m) {
+      const std::uint32_t k = list.near[m];
+      if (list.owner[k] != i) return {}; // a near pair filed under another sphere
+      pairs.emplace_back(i, list.partner[k]);
+    }
+  }
+  return pairs;
+}
+
 template <int D> void compare_with_brute_force(const Box<D>& box, int count, unsigned seed) {
   const Particles<D> p = random_cloud(box, count, seed);
   NeighbourSearchSettings settings;
@@ -43,6 +57,11 @@ template <int D> void compare_with_brute_force(const Box<D>& box, int count, uns
   const auto expected = brute_force_pairs(box, p, settings.interaction_range_m + settings.skin_m);
   CHECK(expected.size() > static_cast<std::size_t>(count) / 2); // the test sees pairs at all
   CHECK(listed_pairs(list) == expected);
+  // Near: surfaces within the skin, a minority of the pairs when the Coulombian range is longer.
+  const auto near_expected = brute_force_pairs(box, p, settings.skin_m);
+  CHECK(near_expected.size() > 10);
+  CHECK(near_expected.size() < expected.size() / 2);
+  CHECK(near_pairs(list) == near_expected);
 }
 
 } // namespace

@@ -125,3 +125,16 @@ TEST_CASE("a compression run fits Cc and Cs over each leg's recorded stresses", 
     peak_pa = std::max(peak_pa, leg.back().vertical_stress_pa);
   }
 }
+
+TEST_CASE("a compression run refuses a Coulombian impulse interval too long for its specimen before any stage",
+          "[experiments][compression]") {
+  experiments::CompressionScene scene = experiments::load_compression_scene(reduced_scene);
+  REQUIRE(scene.oedometer.far_coulomb_every_steps > 1); // the reduced scene uses the impulses
+  scene.oedometer.far_coulomb_every_steps = 1000;       // 5e-8 s, past a tenth of the ramp's collision time
+  bool any_stage = false;
+  CHECK_THROWS_WITH(experiments::run_compression(scene, [&](const std::string&, double) { any_stage = true; }),
+                    Catch::Contains("reduced_water_ph4.toml: [oedometer] far_coulomb_every_steps: far Coulombian "
+                                    "forces every 1000 steps") &&
+                        Catch::Contains("at most"));
+  CHECK_FALSE(any_stage);
+}

@@ -125,6 +125,8 @@ TEST_CASE("a compression scene file gives the settings it names", "[experiments]
   CHECK(s.oedometer.max_steps == 3'000'000);
   // A key added after the fixture's line numbers were fixed, so set by an edit.
   CHECK(parse(edited("max_steps = 3000000", "max_steps = 3000000\nfree_wall_steps = 7000")).oedometer.free_wall_steps == 7000);
+  CHECK(parse(edited("max_steps = 3000000", "max_steps = 3000000\nfar_coulomb_every_steps = 8"))
+            .oedometer.far_coulomb_every_steps == 8);
   // The box shape goes to the gas and to the isotropic compression, which keeps it.
   const CompressionScene tall = parse(edited("gap_m = 0.3e-6", "gap_m = 0.3e-6\nheight_to_width = 2.5"));
   CHECK(tall.specimen.height_to_width == 2.5);
@@ -172,6 +174,7 @@ TEST_CASE("a compression scene leaves what it does not name at the stage default
   CHECK(s.oedometer.wall_step_m == 1.6e-11);
   CHECK(s.oedometer.background_damping_kg_s == 3.16e-10);
   CHECK(s.oedometer.free_wall_steps == 50'000);
+  CHECK(s.oedometer.far_coulomb_every_steps == 1); // every force at every step unless asked
   CHECK(s.parameters.coulomb.stiffness_n_m == 0.0);
   CHECK(s.hold_points_pa.empty());
   CHECK(s.system.threads == 1);
@@ -228,6 +231,10 @@ TEST_CASE("a compression scene refuses values the stages would refuse", "[experi
   CHECK_THROWS_WITH(parse(edited("wall_step_m = 3.0e-11", "wall_step_m = 0.0")),
                     Catch::Contains("oedometer.wall_step_m: must be > 0, found 0"));
   CHECK_THROWS_WITH(parse(edited("threads = 2", "threads = 2.0")), Catch::Contains("run.threads: expected an integer"));
+  CHECK_THROWS_WITH(parse(edited("max_steps = 3000000", "max_steps = 3000000\nfar_coulomb_every_steps = 0")),
+                    Catch::Contains("oedometer.far_coulomb_every_steps: must be") && Catch::Contains("found 0"));
+  CHECK_THROWS_WITH(parse(edited("max_steps = 3000000", "max_steps = 3000000\nfar_coulomb_every_steps = 5000")),
+                    Catch::Contains("oedometer.far_coulomb_every_steps: must be at most 1000, found 5000"));
 }
 
 TEST_CASE("a hold point belongs to the first loading leg that reaches it", "[experiments][compression]") {

@@ -2,7 +2,9 @@
 // Verlet list of sphere pairs from a cell list. Pairs are kept when their surfaces are closer than
 // the interaction range plus a skin, so the list stays valid until some sphere has moved half a
 // skin; building costs O(N). Pairs of one rod are left out (they meet only through bonds).
-// Each pair carries its contact history (tangential and rolling springs), which survives rebuilds.
+// Each pair carries its contact history (tangential and rolling springs), which survives rebuilds;
+// the pairs that may touch before the next rebuild are marked (near), for the steps between
+// Coulombian impulses (System::set_far_coulomb_interval).
 #include "benderlab/dem/box.hpp"
 #include "benderlab/dem/particles.hpp"
 
