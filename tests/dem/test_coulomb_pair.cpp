@@ -50,9 +50,11 @@ Static at_rest(const InteractionParameters& p, double overlap_m, std::int8_t qa,
   return {system.particles().force[1].x(), system.energies().elastic_j()};
 }
 
+// With the Coulombian forces as impulses every `far_coulomb_every_steps` steps (1: every step).
 double contact_time(const InteractionParameters& p, double gap_m, double speed_m_s, std::int8_t qa,
-                    std::int8_t qb) {
+                    std::int8_t qb, std::uint32_t far_coulomb_every_steps = 1) {
   System<2> system(pair_at(p, -gap_m, speed_m_s, qa, qb), {});
+  system.set_far_coulomb_interval(far_coulomb_every_steps);
   double previous = overlap_of_pair(system);
   while (system.time_s() < 10.0) {
     system.step();
@@ -155,26 +157,14 @@ TEST_CASE("Coulombian impulses every N steps keep the ramp's contact times", "[d
   const InteractionParameters p = appendix_b(10.0 * range, range);
   const double w = std::sqrt(10.0 / 0.5);
   const double entering = (gap - range) / speed;
-  const auto contact_time_every = [&](std::uint32_t steps, std::int8_t qb) {
-    System<2> system(pair_at(p, -gap, speed, 1, qb), {});
-    system.set_far_coulomb_interval(steps);
-    double previous = overlap_of_pair(system);
-    while (system.time_s() < 10.0) {
-      system.step();
-      const double overlap = overlap_of_pair(system);
-      if (overlap > 0.0) return system.time_s() - system.time_step_s() * overlap / (overlap - previous);
-      previous = overlap;
-    }
-    return -1.0;
-  };
   for (std::uint32_t steps : {8u, 50u}) {
-    const double repelled = contact_time_every(steps, 1);
-    const double attracted = contact_time_every(steps, -1);
+    const double repelled = contact_time(p, gap, speed, 1, 1, steps);
+    const double attracted = contact_time(p, gap, speed, 1, -1, steps);
     CHECK(repelled == Approx(entering + std::asin(w * range / speed) / w).epsilon(1e-3));
     CHECK(attracted == Approx(entering + std::asinh(w * range / speed) / w).epsilon(1e-3));
     // The impulses are in effect: another integration than one force per step.
-    CHECK(repelled != contact_time_every(1, 1));
-    CHECK(attracted != contact_time_every(1, -1));
+    CHECK(repelled != contact_time(p, gap, speed, 1, 1));
+    CHECK(attracted != contact_time(p, gap, speed, 1, -1));
   }
 }
 
