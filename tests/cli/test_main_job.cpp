@@ -73,6 +73,21 @@ TEST_CASE("main job: the specimen commands are reproducible and run prints one h
   CHECK(first.at("wave") == "shear");
   CHECK(compression.at("headline").at("vs_m_s").get<double>() > first.at("headline").at("vs_m_s").get<double>());
 
+  // The study's checks: half the time step, twice the record.
+  const auto with = [&](const std::string& options) {
+    const CliResult r = run_cli("bender " + in_quotes(shipped / "water_ph4_tall_seed_1.h5") + " " + options +
+                                " --json --no-linearity-check --output " + in_quotes(scratch / "check"));
+    INFO(r.err);
+    REQUIRE(r.exit_code == 0);
+    return nlohmann::json::parse(r.out);
+  };
+  const auto half_dt = with("--time-step-scale 0.5");
+  CHECK(half_dt.at("time_step_s").get<double>() == Approx(0.5 * first.at("time_step_s").get<double>()).epsilon(1e-12));
+  const auto long_record = with("--record-scale 2");
+  const double pulse_steps = 1.0 / first.at("pulse").at("frequency_hz").get<double>() / first.at("time_step_s").get<double>();
+  CHECK(long_record.at("steps_per_run").get<double>() - pulse_steps ==
+        Approx(2.0 * (first.at("steps_per_run").get<double>() - pulse_steps)).epsilon(0.01));
+
   const SpecimenDirectory pointed(shipped);
   const CliResult run = run_cli("run --seed 1 --json --output " + in_quotes(scratch / "run"));
   INFO(run.err);
