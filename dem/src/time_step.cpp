@@ -109,21 +109,22 @@ TimeStepChoice choose_time_step(const Particles<D>& particles, const SceneStiffn
   double shortest_collision = choice.interactions.front().collision_time_s;
   for (const auto& e : choice.interactions) shortest_collision = std::min(shortest_collision, e.collision_time_s);
 
-  if (requested_s == 0.0) {
-    choice.time_step_s = fraction * shortest_collision;
-  } else {
-    const InteractionStiffness& worst = choice.interactions[choice.stiffest];
-    if (requested_s >= worst.critical_time_step_s) {
-      std::ostringstream msg;
-      msg << "time step " << requested_s << " s is unstable: the " << worst.name << " (k = " << worst.stiffness_n_m
-          << " N/m, effective mass " << worst.effective_mass_kg << " kg, damping " << worst.damping_kg_s
-          << " kg/s, omega = " << worst.angular_frequency_rad_s << " rad/s) allows at most "
-          << worst.critical_time_step_s << " s; its collision time is " << worst.collision_time_s
-          << " s and the usual step is " << fraction * shortest_collision << " s";
-      throw std::invalid_argument(msg.str());
-    }
-    choice.time_step_s = requested_s;
+  // The default step is checked as a requested one: a heavily damped interaction (zeta >> 1) has
+  // a stability limit of about 1 / (omega zeta), far below its collision time.
+  const double step = requested_s == 0.0 ? fraction * shortest_collision : requested_s;
+  const InteractionStiffness& worst = choice.interactions[choice.stiffest];
+  if (step >= worst.critical_time_step_s) {
+    std::ostringstream msg;
+    msg << "time step " << step << " s (" << (requested_s == 0.0 ? "the default, " : "requested; the default would be ")
+        << fraction << " x the shortest collision time " << shortest_collision << " s) is unstable: the "
+        << worst.name << " (k = " << worst.stiffness_n_m << " N/m, effective mass " << worst.effective_mass_kg
+        << " kg, damping " << worst.damping_kg_s << " kg/s, omega = " << worst.angular_frequency_rad_s
+        << " rad/s, damping ratio " << worst.damping_kg_s / (2.0 * worst.effective_mass_kg * worst.angular_frequency_rad_s)
+        << ") allows at most " << worst.critical_time_step_s << " s"
+        << (requested_s == 0.0 ? "; lower the damping or request a smaller time step" : "");
+    throw std::invalid_argument(msg.str());
   }
+  choice.time_step_s = step;
   return choice;
 }
 

@@ -4,7 +4,9 @@
 #include "benderlab/dem/run_errors.hpp"
 #include "dem/dem_scenes.hpp"
 
+#include <cmath>
 #include <limits>
+#include <numbers>
 
 using namespace dem_test;
 
@@ -21,6 +23,33 @@ TEST_CASE("a requested unstable time step is refused with its numbers", "[dem][t
   }
   settings.time_step_s = 1.5e-9;
   CHECK_NOTHROW(System<2>(head_on_pair<2>(table_3_1_normal_only(), table_radius_m, 0.0), settings));
+}
+
+TEST_CASE("an over-damped contact makes the default step unstable and is refused with its numbers",
+          "[dem][time step]") {
+  // zeta = gamma / (2 m omega): with gamma 1e-3 kg/s on Table 3.1 spheres zeta is about 1.2e3, so
+  // the limit (2/omega)(sqrt(1+zeta^2)-zeta) ~ 1/(omega zeta) is ~4e-13 s, below the default 0.02 tc.
+  InteractionParameters p = table_3_1_normal_only();
+  p.sphere_contact.normal_damping_kg_s = 1e-3;
+  const double m = sphere_mass(table_radius_m, table_density) / 2.0;
+  const double omega = std::sqrt(1e3 / m);
+  const double zeta = 1e-3 / (2.0 * m * omega);
+  const double limit = 2.0 / omega * (std::sqrt(1.0 + zeta * zeta) - zeta);
+  REQUIRE(0.02 * std::numbers::pi / omega > limit);
+  try {
+    System<2> system(head_on_pair<2>(p, table_radius_m, 0.0), {});
+    FAIL("accepted an over-damped default step");
+  } catch (const std::invalid_argument& e) {
+    const std::string message = e.what();
+    CHECK_THAT(message, Catch::Contains("the default") && Catch::Contains("unstable") &&
+                            Catch::Contains("sphere-sphere normal contact") && Catch::Contains("damping ratio"));
+  }
+  SystemSettings below;
+  below.time_step_s = 0.9 * limit;
+  CHECK_NOTHROW(System<2>(head_on_pair<2>(p, table_radius_m, 0.0), below));
+  SystemSettings above;
+  above.time_step_s = 1.1 * limit;
+  CHECK_THROWS_AS(System<2>(head_on_pair<2>(p, table_radius_m, 0.0), above), std::invalid_argument);
 }
 
 TEST_CASE("the stiffest interaction sets the step: rotation beats a soft normal spring", "[dem][time step]") {
