@@ -170,6 +170,12 @@ template <int D> void System<D>::validate_scene() const {
   if (settings_.threads < 1) throw std::invalid_argument("threads must be at least 1");
 #ifndef _OPENMP
   if (settings_.threads > 1) throw std::invalid_argument("this build has no OpenMP: use one thread");
+#else
+  // More threads than processors only wait for each other (and a huge count exhausts libgomp).
+  if (settings_.threads > omp_get_num_procs()) {
+    throw std::invalid_argument("threads = " + std::to_string(settings_.threads) + " exceeds the " +
+                                std::to_string(omp_get_num_procs()) + " processors of this machine");
+  }
 #endif
   if (!(settings_.skin_m >= 0.0) || !std::isfinite(settings_.skin_m)) {
     throw std::invalid_argument("neighbour skin must be finite and >= 0 m");

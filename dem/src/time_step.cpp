@@ -115,8 +115,8 @@ TimeStepChoice choose_time_step(const Particles<D>& particles, const SceneStiffn
   const InteractionStiffness& worst = choice.interactions[choice.stiffest];
   if (step >= worst.critical_time_step_s) {
     std::ostringstream msg;
-    msg << "time step " << step << " s (" << (requested_s == 0.0 ? "the default, " : "requested; the default would be ")
-        << fraction << " x the shortest collision time " << shortest_collision << " s) is unstable: the "
+    msg << "time step " << step << " s is unstable (" << (requested_s == 0.0 ? "the default, " : "requested; the default would be ")
+        << fraction << " x the shortest collision time " << shortest_collision << " s): the "
         << worst.name << " (k = " << worst.stiffness_n_m << " N/m, effective mass " << worst.effective_mass_kg
         << " kg, damping " << worst.damping_kg_s << " kg/s, omega = " << worst.angular_frequency_rad_s
         << " rad/s, damping ratio " << worst.damping_kg_s / (2.0 * worst.effective_mass_kg * worst.angular_frequency_rad_s)

@@ -5,7 +5,11 @@
 #include <algorithm>
 #include <array>
 #include <charconv>
+#include <iomanip>
+#include <sstream>
 #include <stdexcept>
+
+#include <unistd.h>
 
 namespace benderlab::experiments {
 namespace {
@@ -35,12 +39,33 @@ template <int D> dem::System<D> make_system(const DemScene& scene, const dem::Sc
   }
 }
 
+// The run's steps, refused before any work when they are too many or their record would not fit
+// in memory.
+std::uint64_t steps_of(const DemScene& scene, double time_step_s) {
+  try {
+    const std::uint64_t steps = run_steps(scene.run, time_step_s);
+    const double samples = static_cast<double>(steps / scene.run.record_every_steps + 2);
+    const double bytes = samples * static_cast<double>(sizeof(DemSample));
+    const double memory = static_cast<double>(sysconf(_SC_PHYS_PAGES)) * static_cast<double>(sysconf(_SC_PAGE_SIZE));
+    if (bytes > 0.5 * memory) {
+      std::ostringstream msg;
+      msg << std::setprecision(3) << "run: " << steps << " steps recorded every " << scene.run.record_every_steps
+          << " make " << samples << " samples, " << bytes / 1e9 << " GB, more than half of this machine's "
+          << memory / 1e9 << " GB; raise record_every_steps";
+      throw std::invalid_argument(msg.str());
+    }
+    return steps;
+  } catch (const std::invalid_argument& e) {
+    throw SceneError(scene.file.string() + ": " + e.what());
+  }
+}
+
 template <int D> DemRecording record(const DemScene& scene, const dem::SceneState<D>& initial,
                                      const RunProgress& progress) {
   dem::System<D> system = make_system(scene, initial);
   DemRecording rec;
   rec.time_step_s = system.time_step_s();
-  rec.steps = run_steps(scene.run, rec.time_step_s);
+  rec.steps = steps_of(scene, rec.time_step_s);
   rec.stiffest_interaction = system.time_step().interactions[system.time_step().stiffest].name;
   rec.two_spheres = initial.particles.size() == 2 && initial.walls.empty();
 

@@ -184,9 +184,16 @@ template <int D> dem::SceneState<D> read_state(StrictTable& root) {
 } // namespace
 
 std::uint64_t run_steps(const DemRunSettings& run, double time_step_s) {
-  if (run.steps > 0) return run.steps;
   // A duration that is a whole number of steps must not gain one from rounding.
-  const double steps = std::ceil(run.duration_s / time_step_s * (1.0 - 1e-12));
+  const double steps = run.steps > 0 ? static_cast<double>(run.steps)
+                                     : std::ceil(run.duration_s / time_step_s * (1.0 - 1e-12));
+  if (!(steps <= max_run_steps)) {
+    const std::string what = run.steps > 0 ? "steps = " + std::to_string(run.steps)
+                                           : "duration_s " + number_text(run.duration_s) + " s at a time step of " +
+                                                 number_text(time_step_s) + " s is " + number_text(steps) + " steps";
+    throw std::invalid_argument("run: " + what + ", more than the " + number_text(max_run_steps) +
+                                " steps a run may take (days even for two spheres)");
+  }
   return static_cast<std::uint64_t>(std::max(1.0, steps));
 }
 

@@ -125,6 +125,15 @@ TEST_CASE("a scene runs only the contact-law parts it uses", "[dem][features]") 
   CHECK_FALSE(System<2>(head_on_pair<2>(p, table_radius_m, 0.0, -1, 1), {}).sphere_features().charges);
 }
 
+TEST_CASE("a thread count beyond the machine's processors is refused before the run", "[dem][threads]") {
+  SystemSettings settings;
+  settings.threads = 100000;
+  CHECK_THROWS_WITH(System<2>(head_on_pair<2>(table_3_1_normal_only(), table_radius_m, 0.0), settings),
+                    Catch::Contains("threads = 100000 exceeds"));
+  settings.threads = 1;
+  CHECK_NOTHROW(System<2>(head_on_pair<2>(table_3_1_normal_only(), table_radius_m, 0.0), settings));
+}
+
 TEST_CASE("runs are deterministic for a thread count and agree across thread counts", "[dem][threads]") {
   const auto run = [](int threads) {
     SystemSettings settings;

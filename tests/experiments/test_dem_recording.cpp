@@ -151,3 +151,31 @@ density_kg_m3 = 0.238732414637843
   CHECK_THROWS_WITH(experiments::record_dem_run(scene),
                     Catch::StartsWith("unstable.toml: time step 0.1 s is unstable"));
 }
+
+TEST_CASE("a run too long to count or to record is refused before any work, naming the file", "[experiments][record]") {
+  const auto spheres = [](const std::string& stiffness) {
+    return "[contact]\nnormal_stiffness_n_m = " + stiffness + R"(
+[[sphere]]
+position_m = [0.0, 0.0]
+radius_m = 1.0
+density_kg_m3 = 1.0
+[[sphere]]
+position_m = [3.0, 0.0]
+radius_m = 1.0
+density_kg_m3 = 1.0
+)";
+  };
+  // 1e300 N/m: a step of ~1e-152 s, so 1 s would be ~1e151 steps (it overflowed to 0 steps and exit 0).
+  const auto stiff = experiments::parse_dem_scene("[run]\ndimension = 2\nduration_s = 1.0\n" +
+                                                      spheres("1.0e300"),
+                                                  "stiff.toml");
+  CHECK_THROWS_WITH(experiments::record_dem_run(stiff),
+                    Catch::StartsWith("stiff.toml: run: duration_s 1 s at a time step of") &&
+                        Catch::Contains("more than the 1e+12 steps"));
+  // 1e11 steps recorded every step: ~1e13 bytes of samples, more than any machine this runs on.
+  const auto recorded = experiments::parse_dem_scene("[run]\ndimension = 2\nsteps = 100000000000\n" + spheres("1.0e3"),
+                                                     "recorded.toml");
+  CHECK_THROWS_WITH(experiments::record_dem_run(recorded),
+                    Catch::StartsWith("recorded.toml: run: 100000000000 steps recorded every 1") &&
+                        Catch::Contains("raise record_every_steps"));
+}

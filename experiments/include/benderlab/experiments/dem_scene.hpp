@@ -20,7 +20,12 @@ struct DemRunSettings {
   dem::SystemSettings system;           // time step (0: a fraction of the collision time), skin, threads
 };
 
+// The most steps a scene run may take: 1e12 steps of two spheres are about a day of one core, and
+// a count from a tiny time step (a stiffness of 1e300) must not overflow.
+inline constexpr double max_run_steps = 1e12;
+
 // The steps a run takes at time step dt: `steps`, or the duration rounded up to whole steps.
+// Throws std::invalid_argument above max_run_steps.
 std::uint64_t run_steps(const DemRunSettings& run, double time_step_s);
 
 using DemState = std::variant<dem::SceneState<2>, dem::SceneState<3>>;
