@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <optional>
 #include <span>
+#include <stdexcept>
 
 #include "pick_support.hpp"
 
@@ -44,11 +45,14 @@ double largest(IndexRange range, Value value) {
 // First index of the largest value(i) over a non-empty range (values as for largest()): the
 // index a scan keeping the first strict maximum finds, but found by the fast maximum and one
 // search for it, since that scan's index update is a dependency chain from element to element.
+// Values that are all NaN have no largest: that throws std::domain_error rather than run past the
+// range.
 template <class Value>
 std::size_t first_largest(IndexRange range, Value value) {
   const double top = largest(range, value);
   std::size_t i = range.begin;
-  while (value(i) != top) ++i;
+  while (i < range.end && value(i) != top) ++i;
+  if (i == range.end) throw std::domain_error("peak search: no finite value in the range");
   return i;
 }
 

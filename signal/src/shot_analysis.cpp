@@ -35,10 +35,21 @@ void validate(const Trace& trace, const AnalysisSettings& s) {
       for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
       throw std::invalid_argument("analysis: unknown method '" + m + "' (known: " + list + ")");
     }
-  trace.channel(s.input_channel); // throws naming the missing channel and those present
-  trace.channel(s.output_channel);
   if (s.input_channel == s.output_channel)
     throw std::invalid_argument("analysis: input and output are the same channel '" + s.input_channel + "'");
+  for (const std::string& name : {s.input_channel, s.output_channel}) {
+    const auto& values = trace.channel(name).values; // throws naming the missing channel and those present
+    const auto beyond = std::find_if(values.begin(), values.end(),
+                                     [](double v) { return !(std::abs(v) <= largest_analysable_sample); });
+    if (beyond != values.end()) {
+      const auto i = static_cast<std::size_t>(beyond - values.begin());
+      throw std::invalid_argument("analysis: channel '" + name + "' holds " + detail::brief_number(*beyond) +
+                                  " at sample " + std::to_string(i) + " (t = " + detail::brief_number(trace.time(i)) +
+                                  " s); samples beyond " + detail::brief_number(largest_analysable_sample) +
+                                  " in magnitude would overflow the correlations and spectra (an overflow marker or a "
+                                  "wrong column?)");
+    }
+  }
 }
 
 // Root mean square of v - offset.

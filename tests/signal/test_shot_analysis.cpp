@@ -189,3 +189,16 @@ TEST_CASE("repeated shots of a step give the mean and the max-min spread", "[ana
   CHECK(std::find(step.flags.begin(), step.flags.end(), "repeat_spread_above_1.5_percent") != step.flags.end());
   REQUIRE(step.cross_spectrum_all_shots.has_value());
 }
+
+TEST_CASE("a sample too large to analyse is refused naming its channel, sample and time", "[analysis]") {
+  // 1e308 squared is inf: the correlations turned NaN and the peak search ran past its range.
+  const Trace good = shot(0.5e-3);
+  std::vector<Channel> channels = good.channels();
+  channels[1].values[6] = 1e308;
+  const Trace overflowing(good.t0(), good.dt(), channels);
+  CHECK_THROWS_WITH(analyse_shot(overflowing, settings(0.1)),
+                    Catch::Contains("channel '" + channels[1].name + "' holds 1e+308 at sample 6") &&
+                        Catch::Contains("beyond 1e+100"));
+  channels[1].values[6] = 1e99; // large but analysable
+  CHECK_NOTHROW(analyse_shot(Trace(good.t0(), good.dt(), channels), settings(0.1)));
+}

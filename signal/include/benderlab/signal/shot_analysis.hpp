@@ -76,7 +76,12 @@ struct ShotAnalysis {
   std::vector<std::string> notes; // what was done, in words (filter, baseline, delays)
 };
 
-// Throws std::invalid_argument for bad settings (length, density, unknown method or channel).
+// The largest |sample| analysed: squares summed over a billion samples stay finite (1e209), so
+// correlations, spectra and energies cannot overflow into inf or NaN.
+inline constexpr double largest_analysable_sample = 1e100;
+
+// Throws std::invalid_argument for bad settings (length, density, unknown method or channel) and
+// for a sample that is not finite or beyond largest_analysable_sample, naming its channel and time.
 ShotAnalysis analyse_shot(const Trace& trace, const AnalysisSettings& settings);
 
 // Repeated shots of one stress step (the thesis takes three): per-method mean Vs and max-min
