@@ -2,6 +2,7 @@
 // every travel-time method, one summary row per file, per-step statistics of repeated shots.
 // A file that fails is reported and the rest are analysed; the exit code says whether any failed.
 #include "analysis_report.hpp"
+#include "json_text.hpp"
 #include "atomic_file.hpp"
 #include "cli_checks.hpp"
 #include "command.hpp"
@@ -228,7 +229,7 @@ int run_analyse(const AnalyseArgs& a) {
     }
   }
   const auto steps = a.keeps_analyses() ? summarise_steps(a, outcomes, !a.json) : nlohmann::ordered_json::array();
-  if (a.json) std::cout << nlohmann::ordered_json{{"files", files}, {"errors", errors}, {"steps", steps}}.dump(2) << "\n";
+  if (a.json) std::cout << json_text(nlohmann::ordered_json{{"files", files}, {"errors", errors}, {"steps", steps}}) << "\n";
   if (failed) std::cerr << "benderlab analyse: " << failed << " of " << outcomes.size() << " shots failed\n";
   return failed ? 1 : 0;
 }

@@ -5,6 +5,7 @@
 // XDMF files), then plots that overlay the scenes as the thesis does: coordination.png (Figure
 // B7), spring_energy.png (B8), void_ratio_energy.png (B9) and vertical_stress.png.
 #include "atomic_file.hpp"
+#include "json_text.hpp"
 #include "command.hpp"
 #include "progress_bar.hpp"
 #include "xy_plot.hpp"
@@ -186,7 +187,7 @@ int run_cell(const CellArgs& a) {
     text += "wrote " + png.string() + "\n";
   }
   if (a.json_output) {
-    std::cout << json{{"scenes", scenes}, {"plots", plot_list}}.dump(2) << "\n";
+    std::cout << json_text(json{{"scenes", scenes}, {"plots", plot_list}}) << "\n";
   } else {
     std::cout << text;
   }

@@ -6,6 +6,7 @@
 // --stop-after-steps) stops it with a checkpoint that --resume goes on from. --prepared SNAPSHOT
 // skips the preparation and runs the path on the specimen an earlier run prepared.
 #include "atomic_file.hpp"
+#include "json_text.hpp"
 #include "command.hpp"
 #include "compression_checkpoint_file.hpp"
 #include "configuration_plot.hpp"
@@ -256,7 +257,7 @@ int run_compress(const CompressArgs& a) {
     summary["files"].push_back(checkpoint_snapshot_path(dir).string());
   }
   if (a.json_output) {
-    std::cout << summary.dump(2) << "\n";
+    std::cout << json_text(summary) << "\n";
   } else {
     std::cout << summary_text(scene, result, summary, run_time_s);
   }

@@ -1,4 +1,5 @@
 #include "compression_checkpoint_file.hpp"
+#include "json_text.hpp"
 
 #include "atomic_file.hpp"
 
@@ -92,7 +93,7 @@ void write_checkpoint_file(const std::filesystem::path& file, const CompressionC
                {"milestones", milestones},
                {"notes", c.so_far.notes},
                {"scene_text", content.scene_text}};
-  write_file_atomically(file, j.dump(1) + "\n");
+  write_file_atomically(file, json_text(j, 1) + "\n");
 }
 
 CompressionCheckpointFile read_checkpoint_file(const std::filesystem::path& file) {

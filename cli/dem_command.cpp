@@ -4,6 +4,7 @@
 // two-sphere scenes, force_overlap.png (B1, B3) with force_overlap_gap.png, the same before contact,
 // where the Coulombian ramp is visible next to forces of kn * overlap.
 #include "atomic_file.hpp"
+#include "json_text.hpp"
 #include "command.hpp"
 #include "configuration_plot.hpp"
 #include "progress_bar.hpp"
@@ -166,7 +167,7 @@ int run_dem(const DemArgs& a) {
     text += "wrote " + png.string() + "\n";
   }
   if (a.json_output) {
-    std::cout << json{{"scenes", scenes}, {"plots", plots}}.dump(2) << "\n";
+    std::cout << json_text(json{{"scenes", scenes}, {"plots", plots}}) << "\n";
   } else {
     std::cout << text;
   }

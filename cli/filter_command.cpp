@@ -1,6 +1,7 @@
 // benderlab filter FILE... --out OUT.csv: the processed trace (base line, Butterworth filter on
 // every channel) written as a CSV that `benderlab analyse` and `inspect` read back.
 #include "command.hpp"
+#include "json_text.hpp"
 #include "processing_options.hpp"
 #include "trace_input.hpp"
 
@@ -31,9 +32,8 @@ int run_filter(const FilterArgs& a) {
       signal::process_trace(raw, settings, a.processing.drive_frequency_hz(raw, reference));
   signal::io::write_trace_csv(done.trace, a.out);
   if (a.json) {
-    std::cout << nlohmann::json{{"file", raw.source().file}, {"out", a.out}, {"samples", done.trace.size()},
-                                {"notes", done.notes}, {"flags", done.flags}}
-                     .dump(2)
+    std::cout << json_text(nlohmann::json{{"file", raw.source().file}, {"out", a.out}, {"samples", done.trace.size()},
+                                {"notes", done.notes}, {"flags", done.flags}})
               << "\n";
   } else {
     std::cout << "wrote " << a.out << " (" << done.trace.size() << " samples, "

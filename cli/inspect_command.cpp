@@ -1,5 +1,6 @@
 // benderlab inspect FILE: what the readers understood of a scope file.
 #include "analysis_report.hpp"
+#include "json_text.hpp"
 #include "command.hpp"
 #include "trace_input.hpp"
 
@@ -32,7 +33,7 @@ int run_inspect(const InspectArgs& a) {
                         {"trigger_time_s", src.trigger_time_s ? nlohmann::json(*src.trigger_time_s) : nlohmann::json()},
                         {"channels", channels}};
   if (a.json) {
-    std::cout << doc.dump(2) << "\n";
+    std::cout << json_text(doc) << "\n";
     return 0;
   }
   fmt::print("{}: {}{}, {} samples, dt {:.6g} s ({:.6g} Hz), t0 {:.6g} s\n", src.file, src.vendor,

@@ -4,6 +4,7 @@
 // (experiments/wave_specimens/). A virtual test relaxes its specimen first; one relaxed here
 // starts at rest.
 #include "command.hpp"
+#include "json_text.hpp"
 #include "specimen_test_spec.hpp"
 
 #include "benderlab/dem/snapshot.hpp"
@@ -38,11 +39,10 @@ int run_relax(const RelaxArgs& a) {
   const std::string what = relax_for_test(specimen, a.max_steps);
   dem::write_snapshot(a.output, specimen, s.settings);
   if (a.json) {
-    std::cout << nlohmann::ordered_json{{"snapshot", a.snapshot},
+    std::cout << json_text(nlohmann::ordered_json{{"snapshot", a.snapshot},
                                         {"output", a.output},
                                         {"steps", specimen.step_count() - before},
-                                        {"relaxation", what}}
-                     .dump(2)
+                                        {"relaxation", what}})
               << "\n";
   } else {
     fmt::print("wrote {}\n", a.output);

@@ -7,6 +7,7 @@
 //   --scene square-lattice | hexagonal-lattice: the regular lattices whose Vs is known
 //     analytically (docs/lattice-waves.md), in about a second.
 #include "command.hpp"
+#include "json_text.hpp"
 #include "progress_bar.hpp"
 #include "specimen_test_spec.hpp"
 
@@ -162,7 +163,7 @@ int run_replicates(const RunArgs& a) {
                                     {"g0_saturated_pa", h.g0_saturated_pa},
                                     {"method", h.method},
                                     {"flags", h.flags}};
-    std::cout << nlohmann::ordered_json{{"scene", specs.front().title}, {"headline", headline}, {"replicates", docs}}.dump(2)
+    std::cout << json_text(nlohmann::ordered_json{{"scene", specs.front().title}, {"headline", headline}, {"replicates", docs}})
               << "\n";
     return 0;
   }

@@ -4,6 +4,7 @@
 //   unsat calibrate ...        kn0 and the meniscus stress from G0 at saturation and at residual saturation
 //   unsat fit DATA.csv ...     retention parameters from measured water volumes
 #include "analysis_report.hpp"
+#include "json_text.hpp"
 #include "atomic_file.hpp"
 #include "cli_checks.hpp"
 #include "command.hpp"
@@ -56,7 +57,7 @@ json state_json(const models::HydraulicState& s) {
 }
 
 void emit(const UnsatArgs& a, const json& doc, const std::string& text) {
-  if (a.json_output) std::cout << doc.dump(2) << "\n";
+  if (a.json_output) std::cout << json_text(doc) << "\n";
   else std::cout << text;
 }
 

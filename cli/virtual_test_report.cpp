@@ -1,4 +1,5 @@
 #include "virtual_test_report.hpp"
+#include "json_text.hpp"
 
 #include "analysis_report.hpp"
 #include "atomic_file.hpp"
@@ -245,7 +246,7 @@ json report_virtual_test(const VirtualTestSpec& spec, const waves::VirtualTestRe
              {"files", files}};
   }
   if (out.json && !out.quiet) {
-    std::cout << doc.dump(2) << "\n";
+    std::cout << json_text(doc) << "\n";
     return doc;
   }
   std::string text;

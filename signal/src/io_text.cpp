@@ -33,6 +33,48 @@ std::string_view strip_utf8_bom(std::string_view text) noexcept {
   return text;
 }
 
+bool is_valid_utf8(std::string_view text) noexcept {
+  const auto byte = [&](std::size_t i) { return static_cast<unsigned char>(text[i]); };
+  for (std::size_t i = 0; i < text.size();) {
+    const unsigned char lead = byte(i);
+    if (lead < 0x80) {
+      ++i;
+      continue;
+    }
+    // The sequence's length and the range of its second byte (RFC 3629, table 3-7 of Unicode).
+    std::size_t length = 0;
+    unsigned char low = 0x80, high = 0xBF;
+    if (lead >= 0xC2 && lead <= 0xDF) length = 2;
+    else if (lead == 0xE0) length = 3, low = 0xA0;
+    else if (lead == 0xED) length = 3, high = 0x9F;
+    else if (lead >= 0xE1 && lead <= 0xEF) length = 3;
+    else if (lead == 0xF0) length = 4, low = 0x90;
+    else if (lead == 0xF4) length = 4, high = 0x8F;
+    else if (lead >= 0xF1 && lead <= 0xF3) length = 4;
+    else return false;
+    if (i + length > text.size() || byte(i + 1) < low || byte(i + 1) > high) return false;
+    for (std::size_t k = 2; k < length; ++k)
+      if (byte(i + k) < 0x80 || byte(i + k) > 0xBF) return false;
+    i += length;
+  }
+  return true;
+}
+
+std::string latin1_to_utf8(std::string_view text) {
+  std::string out;
+  out.reserve(text.size() + text.size() / 8);
+  for (const char c : text) {
+    const auto b = static_cast<unsigned char>(c);
+    if (b < 0x80) {
+      out.push_back(c);
+    } else {
+      out.push_back(static_cast<char>(0xC0 | (b >> 6)));
+      out.push_back(static_cast<char>(0x80 | (b & 0x3F)));
+    }
+  }
+  return out;
+}
+
 bool LineCursor::next(Line& line) noexcept {
   if (offset_ >= text_.size()) return false;
   const std::size_t newline = text_.find('\n', offset_);
@@ -119,10 +161,11 @@ char sniff_decimal_mark(std::string_view text, std::size_t data_offset, char del
 }
 
 std::string quoted(std::string_view text) {
-  constexpr std::size_t longest = 40;
+  std::size_t shown = std::min<std::size_t>(text.size(), 40);
+  while (shown < text.size() && (static_cast<unsigned char>(text[shown]) & 0xC0) == 0x80) --shown; // whole characters
   std::string out(1, '\'');
-  out.append(text.substr(0, longest));
-  if (text.size() > longest) out.append("...");
+  out.append(text.substr(0, shown));
+  if (text.size() > shown) out.append("...");
   return out.append(1, '\'');
 }
 

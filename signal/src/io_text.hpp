@@ -16,6 +16,12 @@ std::string_view trim(std::string_view s) noexcept;
 bool is_blank(std::string_view s) noexcept;
 bool iequals(std::string_view a, std::string_view b) noexcept;
 std::string_view strip_utf8_bom(std::string_view text) noexcept;
+// Whether the bytes are well-formed UTF-8 (no overlong forms, surrogates or code points above
+// U+10FFFF).
+bool is_valid_utf8(std::string_view text) noexcept;
+// The bytes read as ISO-8859-1 (each byte its own code point), in UTF-8: a Windows or old scope
+// export's "\xB5s" becomes "µs". Every result is valid UTF-8, whatever the bytes.
+std::string latin1_to_utf8(std::string_view text);
 
 // One physical line without its LF or CRLF. number is 1-based, offset is the byte offset of the
 // line's first byte in the text.
@@ -58,7 +64,8 @@ char sniff_delimiter(std::string_view text);
 // comma and no decimal point, else '.'.
 char sniff_decimal_mark(std::string_view text, std::size_t data_offset, char delimiter);
 
-// "'text'" with long text cut short, for the "found ..." part of messages.
+// "'text'" cut after 40 bytes of whole UTF-8 characters, for the "found ..." part of messages
+// (ReadError escapes the control bytes).
 std::string quoted(std::string_view text);
 
 } // namespace benderlab::signal::io::detail

@@ -48,6 +48,22 @@ TEST_CASE("inspect --json shows what the reader understood", "[cli]") {
   CHECK(j.contains("vendor"));
 }
 
+TEST_CASE("--json prints its object for a Latin-1 header and a file name that is not UTF-8", "[cli]") {
+  // A Windows export's "\xB5s" and a name with a Latin-1 byte made --json print nothing.
+  ScratchFolder dir("inspect_latin1");
+  const std::filesystem::path file = dir / "shot_\xE9.csv";
+  {
+    std::ofstream f(file, std::ios::binary);
+    f << "Time (\xB5s),CH1 (V),CH2 (V)\n0,0.5,1\n2,0.25,2\n4,0,3\n";
+  }
+  const CliResult r = run_cli("inspect --json " + in_quotes(file));
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  CHECK(j["dt"].get<double>() == Approx(2e-6));
+  CHECK(j["file"].get<std::string>().find("shot_\xEF\xBF\xBD.csv") != std::string::npos); // U+FFFD
+}
+
 TEST_CASE("analyse reports every file and goes on past a bad one", "[cli]") {
   ScratchFolder dir("analyse");
   write_shot(dir / "shot1.csv", 0.5e-3);

@@ -135,3 +135,22 @@ TEST_CASE("ReadError carries the position and a missing file is a ReadError", "[
   CHECK_THAT(read_error("no_such_file.csv"),
              Contains("no_such_file.csv: expected a readable file, found "));
 }
+
+TEST_CASE("File text in a message has its control bytes escaped and is cut", "[read][errors]") {
+  // An ESC sequence in a cell would clear the terminal that prints the message.
+  CHECK_THROWS_WITH(io::read_scope_text("time_s,a\n0,1\n1,\x1B[2J\n", "esc.csv"),
+                    Contains("found '\\x1B[2J'"));
+  // A cut falls between characters: 39 bytes and a two-byte micro sign are not split at 40.
+  CHECK_THROWS_WITH(io::read_scope_text("time_s,a\n0,1\n1," + std::string(39, 'x') + "\xC2\xB5\xC2\xB5\n", "cut.csv"),
+                    Contains("found '" + std::string(39, 'x') + "...'"));
+  const std::string long_cell(100000, 'x');
+  for (const std::string& text : {"time_s,a\n0,1\n1," + long_cell + "\n", "Time (" + long_cell + "),a\n0,1\n1,1\n"}) {
+    try {
+      io::read_scope_text(text, "long.csv");
+      FAIL("read a cell of x");
+    } catch (const io::ReadError& e) {
+      INFO(e.what());
+      CHECK(std::string(e.what()).size() < 400);
+    }
+  }
+}

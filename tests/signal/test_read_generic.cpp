@@ -149,3 +149,10 @@ TEST_CASE("Units are respelled but never dropped", "[read][generic]") {
   CHECK(t.channel("d").unit == "mA");
   CHECK(t.channel("e").unit == "N");
 }
+
+TEST_CASE("A file that is not UTF-8 is read as Latin-1: a Windows export's micro sign", "[read][generic]") {
+  // 0xB5 alone (Latin-1 / Windows-1252 "µ") is no UTF-8; as Latin-1 it is U+00B5, the micro sign.
+  const Trace t = io::read_scope_text("Time (\xB5s),Probe \xE9\xE9 (V)\n0,1\n2,1\n", "latin1.csv");
+  CHECK(t.dt() == Approx(2e-6).epsilon(1e-12));
+  CHECK(t.channels().back().name == "Probe \xC3\xA9\xC3\xA9"); // the Latin-1 e-acute, in UTF-8
+}

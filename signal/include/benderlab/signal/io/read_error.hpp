@@ -9,7 +9,8 @@ namespace benderlab::signal::io {
 // what() reads "file:line:column: expected <expected>, found <found>", with line and column
 // 1-based and the column counted in bytes from the start of the line (as compilers do), or
 // "file: expected <expected>, found <found>" when the problem belongs to the whole file (its size,
-// a channel file without its partner) rather than to one place in it.
+// a channel file without its partner) rather than to one place in it. The file's text in
+// <found> has its control bytes escaped as \xNN and is cut after 120 bytes.
 class ReadError : public std::runtime_error {
 public:
   ReadError(std::string file, std::size_t line, std::size_t column, std::string expected,
