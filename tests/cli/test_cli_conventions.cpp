@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <fstream>
 
 namespace {
 long count_lines(const std::string& s) { return std::count(s.begin(), s.end(), '\n'); }
@@ -40,4 +41,26 @@ TEST_CASE("run --json prints exactly one JSON object on stdout", "[cli]") {
   REQUIRE(r.exit_code == 0);
   const auto doc = nlohmann::json::parse(r.out); // throws on anything but one JSON document
   CHECK(doc.is_object());
+}
+
+TEST_CASE("a failure with --json still prints one JSON object, with the file and position", "[cli]") {
+  const ScratchFolder scratch("json_errors");
+  const auto bad = scratch.path() / "bad.csv";
+  {
+    std::ofstream f(bad);
+    f << "time_s,a\n0,1\n1,x\n";
+  }
+  const CliResult run = run_cli("inspect --json " + in_quotes(bad));
+  CHECK(run.exit_code == 1);
+  const auto doc = nlohmann::json::parse(run.out);
+  REQUIRE(doc.at("errors").size() == 1);
+  const auto& error = doc["errors"][0];
+  CHECK(error.at("kind") == "run");
+  CHECK(error.at("file") == bad.string());
+  CHECK(error.at("line") == 3);
+  CHECK(error.at("column") == 3);
+
+  const CliResult usage = run_cli("inspect --json --no-such-option " + in_quotes(bad));
+  CHECK(usage.exit_code == 2);
+  CHECK(nlohmann::json::parse(usage.out).at("errors").at(0).at("kind") == "usage");
 }
