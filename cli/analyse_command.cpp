@@ -241,13 +241,13 @@ Command analyse_command() {
           [](CLI::App& sub) -> Action {
             auto a = std::make_shared<AnalyseArgs>();
             sub.add_option("paths", a->paths, "Scope CSV files or folders of them")->required();
-            sub.add_option("--length", a->length_m, "Travel (tip-to-tip) length L in m")->required()->check(positive_finite);
-            sub.add_option("--density", a->density_kg_m3, "Density for G0 = rho Vs^2 in kg/m3")->required()->check(positive_finite);
+            sub.add_option("--length", a->length_m, "Travel (tip-to-tip) length L in m")->required()->check(plausible(travel_length_range));
+            sub.add_option("--density", a->density_kg_m3, "Density for G0 = rho Vs^2 in kg/m3")->required()->check(plausible(soil_density_range));
             sub.add_option("--methods", a->methods, "Comma-separated travel-time methods (default: all)")
                 ->delimiter(',')
                 ->check(CLI::IsMember(signal::travel_time_methods()));
             sub.add_option("--system-delay", a->system_delay_s, "Known delay of the equipment in s, subtracted from every pick")
-                ->check(non_negative_finite);
+                ->check(plausible({0.0, 1.0, "s", "", "a delay in us or ms? give it in s"}));
             sub.add_option("--window", a->window_s, "Admissible travel times MIN,MAX in s")->expected(2)->delimiter(',');
             sub.add_option("--polarity", a->polarity, "Receiver wiring for the first main peak: same, opposite or either")
                 ->check(CLI::IsMember({"same", "opposite", "either"}))

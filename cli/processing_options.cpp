@@ -31,7 +31,8 @@ void ProcessingOptions::add_options(CLI::App& app) {
       ->excludes(none);
   app.add_flag("--causal", causal, "Causal (one-pass) filtering, which delays the signal (default: zero-phase)")
       ->excludes(none);
-  app.add_option("--frequency", frequency_hz, "Drive (input) frequency in Hz, when known")->check(positive_finite);
+  app.add_option("--frequency", frequency_hz, "Drive (input) frequency in Hz, when known")
+      ->check(plausible({50.0, 1e10, "Hz", "a frequency in kHz? give it in Hz", ""}));
 }
 
 namespace {

@@ -131,7 +131,7 @@ void add_specimen_test_options(CLI::App& sub, waves::SpecimenBenderSettings& s) 
       ->transform(CLI::CheckedTransformer(std::map<std::string, waves::DriveAxis>{
           {"shear", waves::DriveAxis::x}, {"compression", waves::DriveAxis::z}}))
       ->capture_default_str();
-  sub.add_option("--cycles", s.cycles, "Sine cycles in the pulse")->capture_default_str()->check(CLI::PositiveNumber);
+  sub.add_option("--cycles", s.cycles, "Sine cycles in the pulse")->capture_default_str()->check(CLI::Range(1, 100));
   sub.add_option("--travel-times", s.travel_times, "Run length after the pulse, in L / Vs_estimate")
       ->capture_default_str();
   sub.add_option("--record-scale", s.record_scale, "Times the planned record after the pulse (the record-length check)")

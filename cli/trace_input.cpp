@@ -1,5 +1,7 @@
 #include "trace_input.hpp"
 
+#include "cli_checks.hpp"
+
 #include "benderlab/signal/io/shot.hpp"
 
 #include <algorithm>
@@ -75,7 +77,7 @@ void TraceInput::add_options(CLI::App& app) {
   app.add_option("--time-column", time_column,
                  "Generic tables: 0-based column of the time, -1 for none (then give --dt)");
   app.add_option("--dt", dt_s, "Generic tables without a time column: sampling interval (s)")
-      ->check(CLI::PositiveNumber);
+      ->check(plausible(sampling_interval_range));
   app.add_option("--time-unit", time_unit, "Generic tables: unit of the time column: s, ms, us, ns");
   app.add_option("--input", input_channel, "Transmitter channel: name or 1-based position")
       ->capture_default_str();

@@ -127,6 +127,24 @@ TEST_CASE("settings that cannot hold for any file are usage errors", "[cli]") {
   }
 }
 
+TEST_CASE("numbers in the wrong unit are usage errors that name the likely mistake", "[cli]") {
+  // --length 97.5 (mm) and --density 1.85 (g/cm3) were taken without a word: Vs 1000x, G0 1e-3x off.
+  ScratchFolder dir("units");
+  write_shot(dir / "s.csv");
+  const std::vector<std::pair<std::string, std::string>> cases{
+      {"--length 97.5 --density 1800", "a length in mm? give it in m"},
+      {"--length 1e300 --density 1800", "lies outside the plausible"},
+      {"--length 0.1 --density 1.85", "a density in g/cm3 or t/m3? give it in kg/m3"},
+      {"--length 0.1 --density 1800 --frequency 5", "a frequency in kHz? give it in Hz"},
+      {"--length 0.1 --density 1800 --system-delay 12", "a delay in us or ms? give it in s"}};
+  for (const auto& [options, hint] : cases) {
+    INFO(options);
+    const CliResult r = run_cli("analyse " + in_quotes(dir / "s.csv") + " " + options);
+    CHECK(r.exit_code == 2);
+    CHECK_THAT(r.err, Catch::Contains(hint));
+  }
+}
+
 TEST_CASE("steps follow natural file order within a folder", "[cli]") {
   ScratchFolder dir("natural");
   // s2 and s10 sort apart by characters, together by number: steps {s1, s2} and {s10, s11}.
