@@ -85,7 +85,8 @@ LayoutKind detect_layout_kind(const Head& head) {
 namespace benderlab::signal::io {
 
 std::string detect_layout(std::string_view text) {
-  text = detail::strip_utf8_bom(text);
+  std::string storage;
+  text = detail::normalised_text(text, storage);
   const detail::Head head = detail::read_head(text, detail::sniff_delimiter(text));
   return std::string(detail::layout_name(detail::detect_layout_kind(head)));
 }

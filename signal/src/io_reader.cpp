@@ -105,10 +105,8 @@ Trace read_scope_text(std::string_view text, const std::string& source_name,
                       const ReadOptions& options) {
   check_size(source_name, text.size(), options.max_file_bytes);
   check_options(options);
-  text = detail::strip_utf8_bom(text);
-  // Not UTF-8: read as Latin-1, so that names and units carry into JSON as valid text.
-  const std::string decoded = detail::is_valid_utf8(text) ? std::string() : detail::latin1_to_utf8(text);
-  if (!decoded.empty()) text = decoded;
+  std::string storage;
+  text = detail::normalised_text(text, storage);
   if (text.find_first_not_of(" \t\r\n") == std::string_view::npos)
     throw ReadError(source_name, 1, 1, "a scope header or data", "an empty file");
 

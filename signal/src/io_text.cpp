@@ -75,6 +75,20 @@ std::string latin1_to_utf8(std::string_view text) {
   return out;
 }
 
+std::string_view normalised_text(std::string_view text, std::string& storage) {
+  text = strip_utf8_bom(text);
+  if (!is_valid_utf8(text)) {
+    storage = latin1_to_utf8(text);
+    text = storage;
+  }
+  if (text.find('\n') == std::string_view::npos && text.find('\r') != std::string_view::npos) {
+    storage = std::string(text);
+    std::replace(storage.begin(), storage.end(), '\r', '\n');
+    text = storage;
+  }
+  return text;
+}
+
 bool LineCursor::next(Line& line) noexcept {
   if (offset_ >= text_.size()) return false;
   const std::size_t newline = text_.find('\n', offset_);

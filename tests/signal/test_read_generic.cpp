@@ -156,3 +156,11 @@ TEST_CASE("A file that is not UTF-8 is read as Latin-1: a Windows export's micro
   CHECK(t.dt() == Approx(2e-6).epsilon(1e-12));
   CHECK(t.channels().back().name == "Probe \xC3\xA9\xC3\xA9"); // the Latin-1 e-acute, in UTF-8
 }
+
+TEST_CASE("Lines ended by CR alone (classic Mac OS exports) are read as lines", "[read][generic]") {
+  const Trace t = io::read_scope_text("time_s,a,b\r0,1,0\r1,0,0\r2,0,1\r", "cr.csv");
+  CHECK(t.size() == 3);
+  CHECK(t.dt() == Approx(1.0));
+  CHECK(t.channel("b").values == std::vector<double>{0.0, 0.0, 1.0});
+  CHECK(io::detect_layout("time_s,a,b\r0,1,0\r1,0,0\r") == io::detect_layout("time_s,a,b\n0,1,0\n1,0,0\n"));
+}
