@@ -39,15 +39,17 @@ const CLI::Validator positive_finite = number_check(false);
 const CLI::Validator non_negative_finite = number_check(true);
 
 CLI::Validator plausible(PlausibleRange range) {
-  const std::string description = fmt::format("NUMBER in [{:g}, {:g}] {}", range.low, range.high, range.unit);
+  const std::string description = fmt::format("NUMBER in [{:g}, {:g}]{}{}", range.low, range.high,
+                                              *range.unit ? " " : "", range.unit);
   return CLI::Validator(
       [range](std::string& text) -> std::string {
         const std::optional<double> v = finite_number(text);
         if (!v) return "'" + text + "' must be a finite number";
         if (*v >= range.low && *v <= range.high) return {};
         const std::string hint = *v < range.low ? range.hint_below : range.hint_above;
-        return fmt::format("{} {} lies outside the plausible [{:g}, {:g}] {}{}", text, range.unit, range.low,
-                           range.high, range.unit, hint.empty() ? "" : " (" + hint + ")");
+        const std::string unit = *range.unit ? std::string(" ") + range.unit : "";
+        return fmt::format("{}{} lies outside the plausible [{:g}, {:g}]{}{}", text, unit, range.low, range.high, unit,
+                           hint.empty() ? "" : " (" + hint + ")");
       },
       description);
 }

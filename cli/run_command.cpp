@@ -45,6 +45,8 @@ struct RunArgs {
   std::optional<std::uint64_t> seed; // none: replicates 1-3, and their mean
   bool linearity_check = false;
   waves::SpecimenBenderSettings settings = main_job_settings();
+  std::vector<const CLI::Option*> clay_only;    // given with a lattice scene: a usage error
+  std::vector<const CLI::Option*> lattice_only; // given with the clay scene: a usage error
 
   // One rod length (10 um) per receiver slab; the record 4 crossings after the pulse: enough
   // frequency resolution for the long-wave fit on this column (docs/virtual-bender-test.md).
@@ -186,7 +188,17 @@ int run_replicates(const RunArgs& a) {
   return 0;
 }
 
+// An option the chosen scene would ignore is refused before any work.
+void refuse_ignored_options(const RunArgs& a) {
+  const bool clay = a.scene == "clay";
+  for (const CLI::Option* o : clay ? a.lattice_only : a.clay_only)
+    if (o->count() > 0)
+      throw UsageError(fmt::format("run --scene {}: {} applies to the {} only", a.scene, o->get_name(),
+                                   clay ? "lattice scenes" : "clay scene"));
+}
+
 int run(const RunArgs& a) {
+  refuse_ignored_options(a);
   const std::map<std::string, waves::LatticeKind> lattices{{"square-lattice", waves::LatticeKind::square},
                                                           {"hexagonal-lattice", waves::LatticeKind::hexagonal}};
   if (a.scene != "clay") return run_virtual_test(lattice_spec(lattices.at(a.scene), a), {a.output, a.json});
@@ -205,19 +217,19 @@ Command run_command() {
                 ->check(CLI::IsMember({"clay", "square-lattice", "hexagonal-lattice"}));
             sub.add_option("--output", a->output, "Folder for shot.csv, shot.png, arrivals.png")->capture_default_str();
             sub.add_flag("--json", a->json, "Print one JSON object on stdout");
-            sub.add_option("--lattice-rows", a->lattice_rows, "Lattice scenes: rows (height)")
-                ->capture_default_str()->check(CLI::Range(32, 1000000));
-            sub.add_option("--lattice-columns", a->lattice_columns, "Lattice scenes: spheres per row")
-                ->capture_default_str()->check(CLI::Range(3, 1000000));
+            a->lattice_only = {sub.add_option("--lattice-rows", a->lattice_rows, "Lattice scenes: rows (height)")
+                                   ->capture_default_str()->check(CLI::Range(32, 1000000)),
+                               sub.add_option("--lattice-columns", a->lattice_columns, "Lattice scenes: spheres per row")
+                                   ->capture_default_str()->check(CLI::Range(3, 1000000))};
             sub.add_option("--threads", a->threads, "Threads: the pulse and quiet runs side by side, each on a share")
                 ->capture_default_str()->check(CLI::Range(1, 256));
-            sub.add_option("--seed", a->seed,
+            a->clay_only.push_back(sub.add_option("--seed", a->seed,
                            "Clay: test this replicate alone (1-3 shipped; others prepared in memory, minutes); "
                            "without it, replicates 1-3 and their mean")
-                ->check(CLI::PositiveNumber);
-            sub.add_flag("--linearity-check", a->linearity_check,
-                         "Clay: add the half-amplitude run that measures how linear the response is");
-            add_specimen_test_options(sub, a->settings);
+                ->check(CLI::PositiveNumber));
+            a->clay_only.push_back(sub.add_flag("--linearity-check", a->linearity_check,
+                                                "Clay: add the half-amplitude run that measures how linear the response is"));
+            for (const CLI::Option* o : add_specimen_test_options(sub, a->settings)) a->clay_only.push_back(o);
             return [a] { return run(*a); };
           }};
 }

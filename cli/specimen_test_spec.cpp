@@ -1,5 +1,6 @@
 #include "specimen_test_spec.hpp"
 
+#include "cli_checks.hpp"
 #include "configuration_plot.hpp"
 #include "progress_bar.hpp"
 
@@ -113,31 +114,37 @@ std::vector<std::filesystem::path> write_tested_configuration(const dem::System<
   return {configuration, chains};
 }
 
-void add_specimen_test_options(CLI::App& sub, waves::SpecimenBenderSettings& s) {
-  sub.add_option("--l-over-lambda", s.l_over_lambda, "Target L/lambda at the top receiver")->capture_default_str();
-  sub.add_option("--transmitter-gap", s.transmitter_gap_m, "Rods whose surface is this close to the bottom wall (m) are driven")
-      ->capture_default_str();
-  sub.add_option("--strain", s.shear_strain, "Target shear strain amplitude")->capture_default_str();
-  sub.add_option("--layers", s.receiver_layers, "Receiver layers between transmitter and top wall")
-      ->capture_default_str()->check(CLI::PositiveNumber);
-  sub.add_option("--slab-thickness", s.slab_thickness_m, "Receiver slabs about this thick (m), instead of --layers")
-      ->capture_default_str();
-  sub.add_option("--dynamics", s.dynamics,
-                 "What moves: the DEM (pulse minus a quiet run) or its frozen contact network (linear, no creep)")
-      ->transform(CLI::CheckedTransformer(std::map<std::string, waves::Dynamics>{
-          {"dem", waves::Dynamics::dem}, {"frozen-network", waves::Dynamics::frozen_network}}))
-      ->capture_default_str();
-  sub.add_option("--wave", s.axis, "The source's motion: along x (a shear wave) or z (a compression wave)")
-      ->transform(CLI::CheckedTransformer(std::map<std::string, waves::DriveAxis>{
-          {"shear", waves::DriveAxis::x}, {"compression", waves::DriveAxis::z}}))
-      ->capture_default_str();
-  sub.add_option("--cycles", s.cycles, "Sine cycles in the pulse")->capture_default_str()->check(CLI::Range(1, 100));
-  sub.add_option("--travel-times", s.travel_times, "Run length after the pulse, in L / Vs_estimate")
-      ->capture_default_str();
-  sub.add_option("--record-scale", s.record_scale, "Times the planned record after the pulse (the record-length check)")
-      ->capture_default_str()->check(CLI::PositiveNumber);
-  sub.add_option("--samples-per-period", s.samples_per_period, "Samples per pulse period (>= 20)")
-      ->capture_default_str();
+std::vector<CLI::Option*> add_specimen_test_options(CLI::App& sub, waves::SpecimenBenderSettings& s) {
+  return {
+      sub.add_option("--l-over-lambda", s.l_over_lambda, "Target L/lambda at the top receiver")
+          ->capture_default_str()->check(plausible({0.1, 100.0, "", "", ""})),
+      sub.add_option("--transmitter-gap", s.transmitter_gap_m,
+                     "Rods whose surface is this close to the bottom wall (m) are driven")
+          ->capture_default_str()->check(plausible({0.0, 1e-4, "m", "", "a gap in um? give it in m"})),
+      sub.add_option("--strain", s.shear_strain, "Target shear strain amplitude")
+          ->capture_default_str()->check(plausible({1e-12, 1e-3, "", "", "a strain in percent? give the ratio"})),
+      sub.add_option("--layers", s.receiver_layers, "Receiver layers between transmitter and top wall")
+          ->capture_default_str()->check(CLI::Range(1, 10000)),
+      sub.add_option("--slab-thickness", s.slab_thickness_m, "Receiver slabs about this thick (m), instead of --layers")
+          ->capture_default_str()->check(plausible({0.0, 1e-3, "m", "", "a thickness in um? give it in m"})),
+      sub.add_option("--dynamics", s.dynamics,
+                     "What moves: the DEM (pulse minus a quiet run) or its frozen contact network (linear, no creep)")
+          ->transform(CLI::CheckedTransformer(std::map<std::string, waves::Dynamics>{
+              {"dem", waves::Dynamics::dem}, {"frozen-network", waves::Dynamics::frozen_network}}))
+          ->capture_default_str(),
+      sub.add_option("--wave", s.axis, "The source's motion: along x (a shear wave) or z (a compression wave)")
+          ->transform(CLI::CheckedTransformer(std::map<std::string, waves::DriveAxis>{
+              {"shear", waves::DriveAxis::x}, {"compression", waves::DriveAxis::z}}))
+          ->capture_default_str(),
+      sub.add_option("--cycles", s.cycles, "Sine cycles in the pulse")->capture_default_str()->check(CLI::Range(1, 100)),
+      sub.add_option("--travel-times", s.travel_times, "Run length after the pulse, in L / Vs_estimate")
+          ->capture_default_str()->check(plausible({0.5, 1000.0, "", "", ""})),
+      sub.add_option("--record-scale", s.record_scale,
+                     "Times the planned record after the pulse (the record-length check)")
+          ->capture_default_str()->check(plausible({0.1, 100.0, "", "", ""})),
+      sub.add_option("--samples-per-period", s.samples_per_period, "Samples per pulse period (>= 20)")
+          ->capture_default_str()->check(CLI::Range(20, 100000)),
+  };
 }
 
 } // namespace benderlab::cli

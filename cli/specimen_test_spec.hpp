@@ -35,7 +35,8 @@ VirtualTestSpec specimen_test_spec(const std::string& title, const dem::System<2
 std::vector<std::filesystem::path> write_tested_configuration(const dem::System<2>& specimen, const std::string& title,
                                                               const std::string& dir);
 
-// The options of SpecimenBenderSettings on a subcommand (defaults shown in --help).
-void add_specimen_test_options(CLI::App& sub, waves::SpecimenBenderSettings& settings);
+// The options of SpecimenBenderSettings on a subcommand (defaults shown in --help), returned so that
+// a subcommand can refuse them where they do not apply.
+std::vector<CLI::Option*> add_specimen_test_options(CLI::App& sub, waves::SpecimenBenderSettings& settings);
 
 } // namespace benderlab::cli

@@ -64,3 +64,19 @@ TEST_CASE("a failure with --json still prints one JSON object, with the file and
   CHECK(usage.exit_code == 2);
   CHECK(nlohmann::json::parse(usage.out).at("errors").at(0).at("kind") == "usage");
 }
+
+TEST_CASE("run refuses options its scene would ignore, and absurd test settings, before any work", "[cli]") {
+  const std::vector<std::pair<std::string, std::string>> cases{
+      {"run --scene hexagonal-lattice --cycles 3", "--cycles applies to the clay scene only"},
+      {"run --scene square-lattice --seed 2", "--seed applies to the clay scene only"},
+      {"run --lattice-rows 64", "--lattice-rows applies to the lattice scenes only"},
+      {"run --strain nan", "must be a finite number"},
+      {"run --strain 0.1", "a strain in percent? give the ratio"},
+      {"run --scene square-lattice --lattice-rows 10", "--lattice-rows"}};
+  for (const auto& [args, message] : cases) {
+    INFO(args);
+    const CliResult r = run_cli(args);
+    CHECK(r.exit_code == 2);
+    CHECK_THAT(r.err, Catch::Contains(message));
+  }
+}
