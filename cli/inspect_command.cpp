@@ -31,7 +31,7 @@ int run_inspect(const InspectArgs& a) {
   nlohmann::json doc = {{"vendor", src.vendor}, {"model", src.model}, {"file", src.file},
                         {"n", t.size()},        {"dt", t.dt()},       {"t0", t.t0()},
                         {"trigger_time_s", src.trigger_time_s ? nlohmann::json(*src.trigger_time_s) : nlohmann::json()},
-                        {"channels", channels}};
+                        {"channels", channels}, {"assumptions", src.assumptions}};
   if (a.json) {
     std::cout << json_text(doc) << "\n";
     return 0;
@@ -40,6 +40,8 @@ int run_inspect(const InspectArgs& a) {
              src.model.empty() ? "" : " " + src.model, t.size(), t.dt(), t.sampling_rate_hz(), t.t0());
   for (const auto& c : t.channels())
     fmt::print("  channel '{}' [{}]: first {:.6g}, last {:.6g}\n", c.name, c.unit, c.values.front(), c.values.back());
+  for (const auto& guess : src.assumptions)
+    fmt::print("  warning: {} (the file does not state it; --time-unit, --dt or --vendor do)\n", guess);
   return 0;
 }
 

@@ -119,7 +119,7 @@ Trace assemble_trace(const Input& in, const Layout& layout, Columns columns) {
   for (std::size_t c = 0; c < channels.size(); ++c)
     channels[c].values = std::move(columns.channels[c]);
 
-  SourceInfo source{in.file, std::string(vendor_name(layout.kind)), layout.model, std::nullopt};
+  SourceInfo source{in.file, std::string(vendor_name(layout.kind)), layout.model, std::nullopt, layout.assumptions};
   if (layout.trigger_sample) source.trigger_time_s = t0_s + *layout.trigger_sample * dt_s;
   return Trace(t0_s, dt_s, std::move(channels), std::move(source));
 }

@@ -55,8 +55,10 @@ std::optional<std::size_t> choose_time_field(const Input& in, const HeadRow& sha
   return 0;
 }
 
-double time_unit_seconds(const Input& in, const HeadRow* names, const HeadRow* units,
-                         std::size_t field) {
+// The time column's unit from the options, a units row or the header; else seconds, noted in
+// `assumptions` (a PicoScope export without its header lines is in ms: read as s, 1000x off).
+double time_unit_seconds(const Input& in, const HeadRow* names, const HeadRow* units, std::size_t field,
+                         std::vector<std::string>& assumptions) {
   if (in.options.time_unit) {
     const auto seconds = seconds_per_unit(*in.options.time_unit);
     if (!seconds)
@@ -70,6 +72,7 @@ double time_unit_seconds(const Input& in, const HeadRow* names, const HeadRow* u
     if (!seconds) in.fail(*names, field, "a time unit (s, ms, us, ns, ps) in the time header");
     return *seconds;
   }
+  assumptions.emplace_back("time_unit_assumed_s");
   return 1.0;
 }
 
@@ -102,7 +105,7 @@ Layout parse_generic(const Input& in) {
   const std::size_t columns = used_cells(top);
   layout.time_field = choose_time_field(in, top, columns);
   if (layout.time_field) {
-    layout.seconds_per_time_unit = time_unit_seconds(in, names, units, *layout.time_field);
+    layout.seconds_per_time_unit = time_unit_seconds(in, names, units, *layout.time_field, layout.assumptions);
   } else if (in.options.dt_s) {
     layout.t0_s = 0.0;
     layout.dt_s = *in.options.dt_s;

@@ -91,6 +91,7 @@ struct Layout {
   Position declared_rows_at;
   bool incomplete_last_rows_allowed = false; // Keysight ends shorter channels with empty cells
   std::string model;
+  std::vector<std::string> assumptions; // SourceInfo::assumptions
 };
 
 // Header helpers shared by the parsers.

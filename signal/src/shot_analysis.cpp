@@ -159,7 +159,8 @@ ShotAnalysis analyse_shot(const Trace& trace, const AnalysisSettings& s) {
   ProcessedTrace filtered = process_trace(corrected.trace, filter_only, delay_hz);
 
   ShotAnalysis result(std::move(filtered.trace));
-  result.flags = std::move(corrected.flags);
+  result.flags = trace.source().assumptions; // what the reader guessed, first
+  result.flags.insert(result.flags.end(), corrected.flags.begin(), corrected.flags.end());
   result.notes = std::move(corrected.notes);
   result.notes.insert(result.notes.end(), filtered.notes.begin(), filtered.notes.end());
   const ShotView view = shot_view(result.processed, s.input_channel, s.output_channel);

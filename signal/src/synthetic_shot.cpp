@@ -167,7 +167,8 @@ Trace synthetic_shot(const SyntheticShotOptions& options) {
                {.file = "",
                 .vendor = "synthetic",
                 .model = "benderlab synthetic shot",
-                .trigger_time_s = options.pulse.start_s});
+                .trigger_time_s = options.pulse.start_s,
+                .assumptions = {}});
 }
 
 } // namespace benderlab::signal

@@ -35,7 +35,7 @@ Trace drifting_pulse_trace(double offset_a, double slope_a, double offset_b, dou
     b[i] = offset_b + slope_b * t - 0.5 * pulse(i);
   }
   return Trace(t0_s, dt_s, {{"input", "V", a}, {"output", "mV", b}},
-               {"shot.csv", "keysight", "DSOX1204G", 0.0});
+               {"shot.csv", "keysight", "DSOX1204G", 0.0, {}});
 }
 
 void check_only_pulse_left(const Trace& corrected) {

@@ -164,3 +164,13 @@ TEST_CASE("Lines ended by CR alone (classic Mac OS exports) are read as lines", 
   CHECK(t.channel("b").values == std::vector<double>{0.0, 0.0, 1.0});
   CHECK(io::detect_layout("time_s,a,b\r0,1,0\r1,0,0\r") == io::detect_layout("time_s,a,b\n0,1,0\n1,0,0\n"));
 }
+
+TEST_CASE("A time unit the file does not state is an assumption the trace carries", "[read][generic]") {
+  // A PicoScope export without its header lines is in ms; read as s it is 1000x off, so say so.
+  const Trace bare = io::read_scope_text("0,1,0\n0.5,0,1\n1,0,0\n", "bare.csv");
+  CHECK(bare.source().assumptions == std::vector<std::string>{"time_unit_assumed_s"});
+  CHECK(io::read_scope_text("time [ms],a\n0,1\n1,0\n", "stated.csv").source().assumptions.empty());
+  io::ReadOptions given;
+  given.time_unit = "ms";
+  CHECK(io::read_scope_text("0,1,0\n0.5,0,1\n1,0,0\n", "given.csv", given).source().assumptions.empty());
+}

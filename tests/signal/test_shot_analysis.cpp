@@ -202,3 +202,13 @@ TEST_CASE("a sample too large to analyse is refused naming its channel, sample a
   channels[1].values[6] = 1e99; // large but analysable
   CHECK_NOTHROW(analyse_shot(Trace(good.t0(), good.dt(), channels), settings(0.1)));
 }
+
+TEST_CASE("what the reader assumed is the first of the shot's flags", "[analysis]") {
+  const Trace good = shot(0.5e-3);
+  SourceInfo source = good.source();
+  source.assumptions = {"time_unit_assumed_s"};
+  const ShotAnalysis a = analyse_shot(Trace(good.t0(), good.dt(), good.channels(), source), settings(0.1));
+  REQUIRE_FALSE(a.flags.empty());
+  CHECK(a.flags.front() == "time_unit_assumed_s");
+  CHECK_FALSE(has_flag(analyse_shot(good, settings(0.1)), "time_unit_assumed_s"));
+}

@@ -199,7 +199,7 @@ TEST_CASE("Filters without sections are refused", "[sos_filter]") {
 TEST_CASE("Trace filtering filters every channel and keeps the time base", "[sos_filter]") {
   const Trace trace(-1e-3, 2e-6,
                     {{"input", "V", lcg_noise(400, 1)}, {"output", "mV", lcg_noise(400, 2)}},
-                    {"shot.csv", "tektronix", "TBS1052B", 0.0});
+                    {"shot.csv", "tektronix", "TBS1052B", 0.0, {}});
   const SosFilter lp = design_butterworth(ButterworthSpec::lowpass(2, 20e3), 500e3);
   const Trace causal = filter_causal(trace, lp);
   const Trace zero_phase = filter_zero_phase(trace, lp);

@@ -26,7 +26,7 @@ Trace shot(std::vector<double> receiver, double t0 = -1e-3, double dt = 1e-6) {
   return Trace(t0, dt,
                {{"input", "V", std::vector<double>(receiver.size(), 1.0)},
                 {"output", "mV", std::move(receiver)}},
-               {"shot1.csv", "tektronix", "TBS1052B", 0.0});
+               {"shot1.csv", "tektronix", "TBS1052B", 0.0, {}});
 }
 
 double rms_difference(const std::vector<double>& a, const std::vector<double>& b) {

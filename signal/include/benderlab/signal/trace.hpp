@@ -22,6 +22,9 @@ struct SourceInfo {
   std::string vendor;                   // "tektronix", "keysight", ..., "virtual", "synthetic"
   std::string model;                    // instrument model as written in the file
   std::optional<double> trigger_time_s; // trigger instant on the trace's time axis, when known
+  // What the reader had to guess because the file does not say it, as machine-readable flags
+  // (e.g. "time_unit_assumed_s"); every analysis of the trace carries them into its flags.
+  std::vector<std::string> assumptions;
 };
 
 class Trace {
