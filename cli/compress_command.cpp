@@ -2,8 +2,9 @@
 // it one-dimensionally along the scene's path (thesis 3.4-3.5, Figures 3.7-3.17; the scene format
 // is docs/scene-format.md, "Compression scenes"). Writes DIR/curve.csv, DIR/e_log_stress.png,
 // configuration pictures at the end of preparation and of every leg, snapshots at those states
-// and at the hold points, and a summary (e0, Cc / Cs per leg) on stdout. Ctrl-C (or SIGTERM, or
-// --stop-after-steps) stops it with a checkpoint that --resume goes on from. --prepared SNAPSHOT
+// and at the hold points, and a summary (e0, Cc / Cs per leg) on stdout. A checkpoint every
+// --checkpoint-every seconds, and Ctrl-C (or SIGTERM, or --stop-after-steps) stops it with one:
+// --resume goes on from the last (compression_checkpoint_file.hpp). --prepared SNAPSHOT
 // skips the preparation and runs the path on the specimen an earlier run prepared.
 #include "atomic_file.hpp"
 #include "json_text.hpp"
@@ -47,6 +48,7 @@ struct CompressArgs {
   std::string prepared; // an earlier run's snapshot_preparation.h5, or empty
   std::uint64_t stop_after_steps = 0; // 0: run to the end
   std::optional<std::uint64_t> seed;  // replaces the scene's [specimen] seed
+  double checkpoint_every_s = 300.0;  // 0: checkpoints only when stopped
 };
 
 std::string curve_csv(const std::vector<CompressionRecord>& records) {
@@ -122,10 +124,10 @@ fs::path configuration_path(const fs::path& dir, const experiments::Milestone& m
 }
 
 // The checkpoint in DIR, checked against the scene it must continue.
-CompressionCheckpointFile checkpoint_to_resume(const fs::path& dir, const experiments::CompressionScene& scene,
-                                               const std::string& scene_text) {
-  CompressionCheckpointFile saved = read_checkpoint_file(checkpoint_json_path(dir));
-  if (saved.scene_text != scene_text) {
+ResumableCheckpoint checkpoint_to_resume(const fs::path& dir, const experiments::CompressionScene& scene,
+                                         const std::string& scene_text) {
+  ResumableCheckpoint saved = read_checkpoint(dir);
+  if (saved.file.scene_text != scene_text) {
     throw std::runtime_error(scene.file.string() + ": the scene has changed since the run in " + dir.string() +
                              " was interrupted; run it again without --resume (or restore the scene file)");
   }
@@ -190,12 +192,8 @@ int run_compress(const CompressArgs& a) {
   experiments::CompressionScene scene = experiments::parse_compression_scene(scene_text, a.scene);
   if (a.seed) scene.specimen.seed = *a.seed;
   const fs::path dir(a.output);
-  std::optional<CompressionCheckpointFile> resumed;
-  std::optional<dem::Snapshot<2>> resumed_state;
-  if (a.resume) {
-    resumed = checkpoint_to_resume(dir, scene, scene_text);
-    resumed_state = dem::read_snapshot<2>(checkpoint_snapshot_path(dir));
-  }
+  std::optional<ResumableCheckpoint> resumed;
+  if (a.resume) resumed = checkpoint_to_resume(dir, scene, scene_text);
   std::optional<dem::Snapshot<2>> prepared;
   if (!a.prepared.empty()) {
     if (fs::weakly_canonical(a.prepared).parent_path() == fs::weakly_canonical(dir)) {
@@ -206,10 +204,7 @@ int run_compress(const CompressArgs& a) {
     experiments::check_prepared_specimen(scene, *prepared, a.prepared); // before anything is written
   }
   fs::create_directories(dir);
-  if (!a.resume) { // a checkpoint of an earlier run here would not fit this one
-    fs::remove(checkpoint_json_path(dir));
-    fs::remove(checkpoint_snapshot_path(dir));
-  }
+  if (!a.resume) remove_checkpoint(dir); // a checkpoint of an earlier run here would not fit this one
 
   // Snapshots and pictures are written as the run reaches them, so a long run that fails later
   // keeps what it had (each file under a temporary name, renamed when complete).
@@ -223,17 +218,29 @@ int run_compress(const CompressArgs& a) {
     return interrupt.requested() || (a.stop_after_steps > 0 && system.step_count() >= a.stop_after_steps);
   };
   std::uint64_t stopped_at_step = 0;
+  CompressionCheckpointWriter checkpoints(dir, scene_text, scene.system);
   control.on_interrupt = [&](const experiments::CompressionCheckpoint& checkpoint, const dem::System<2>& system) {
     stopped_at_step = system.step_count();
-    // The snapshot first: the JSON file is what --resume looks for.
-    dem::write_snapshot(checkpoint_snapshot_path(dir), system, scene.system);
-    write_checkpoint_file(checkpoint_json_path(dir), {scene_text, checkpoint});
+    checkpoints.write(checkpoint, system);
   };
+  // Every --checkpoint-every seconds of wall time, a checkpoint the run goes on from (a hard stop
+  // then loses at most that much).
+  auto last_checkpoint = std::chrono::steady_clock::now();
+  if (a.checkpoint_every_s > 0.0) {
+    control.checkpoint_due = [&](const dem::System<2>&) {
+      return std::chrono::duration<double>(std::chrono::steady_clock::now() - last_checkpoint).count() >=
+             a.checkpoint_every_s;
+    };
+    control.on_checkpoint = [&](const experiments::CompressionCheckpoint& checkpoint, const dem::System<2>& system) {
+      checkpoints.write(checkpoint, system);
+      last_checkpoint = std::chrono::steady_clock::now();
+    };
+  }
   StageBars bars;
   const auto progress = [&](const std::string& stage, double f) { bars.update(stage, f); };
   const auto started = std::chrono::steady_clock::now();
   const experiments::CompressionResult result =
-      resumed    ? experiments::resume_compression(scene, resumed->checkpoint, *resumed_state, progress, keep, control)
+      resumed    ? experiments::resume_compression(scene, resumed->file.checkpoint, resumed->snapshot, progress, keep, control)
       : prepared ? experiments::compress_prepared(scene, *prepared, a.prepared, progress, keep, control)
                  : experiments::run_compression(scene, progress, keep, control);
   bars.finish();
@@ -242,19 +249,16 @@ int run_compress(const CompressArgs& a) {
   write_file_atomically(dir / "curve.csv", curve_csv(result.records));
   if (!result.interrupted) {
     write_curve_plot(scene, result, dir / "e_log_stress.png");
-    // Finished: nothing is left to resume.
-    fs::remove(checkpoint_json_path(dir));
-    fs::remove(checkpoint_snapshot_path(dir));
+    remove_checkpoint(dir); // finished: nothing is left to resume
   }
-  const json resumed_at_step = resumed ? json(resumed_state->state.step) : json();
+  const json resumed_at_step = resumed ? json(resumed->snapshot.state.step) : json();
   // (null when resumed: --prepared and --resume exclude each other)
   const json prepared_from = prepared ? json(a.prepared) : json();
   json summary = summary_json(scene, result, dir, run_time_s, resumed_at_step, prepared_from);
   if (result.interrupted) {
     summary["steps"] = stopped_at_step;
     summary["checkpoint"] = checkpoint_json_path(dir).string();
-    summary["files"].push_back(checkpoint_json_path(dir).string());
-    summary["files"].push_back(checkpoint_snapshot_path(dir).string());
+    for (const fs::path& f : checkpoints.files()) summary["files"].push_back(f.string());
   }
   if (a.json_output) {
     std::cout << json_text(summary) << "\n";
@@ -285,8 +289,13 @@ Command compress_command() {
                 ->required();
             sub.add_flag("--json", a->json_output, "Print one JSON object on stdout");
             sub.add_flag("--resume", a->resume,
-                         "Go on with the run in --output that Ctrl-C or --stop-after-steps stopped "
-                         "(its interrupted.json and snapshot_interrupted.h5)");
+                         "Go on with the run in --output from its last checkpoint (written every --checkpoint-every, "
+                         "and when Ctrl-C or --stop-after-steps stopped it): its checkpoint.json and snapshot");
+            sub.add_option("--checkpoint-every", a->checkpoint_every_s,
+                           "Seconds of wall time between checkpoints the run goes on from (0: only when stopped), "
+                           "so that kill -9 or a reboot loses at most that much")
+                ->capture_default_str()
+                ->check(CLI::Range(0.0, 1e6));
             sub.add_option("--stop-after-steps", a->stop_after_steps,
                            "Stop as Ctrl-C does once the run has passed this time step (counted from the gas), "
                            "writing a checkpoint for --resume: splits a long run into sessions")

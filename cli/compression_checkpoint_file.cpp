@@ -5,7 +5,10 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <array>
+#include <cstdint>
+#include <iomanip>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -21,7 +24,8 @@ using experiments::Milestone;
 using experiments::MilestoneKind;
 
 constexpr const char* format_name = "benderlab compression checkpoint";
-constexpr int format_version = 1;
+constexpr int format_version = 2; // 2: the snapshot's name, step and checksum
+constexpr std::array<const char*, 2> snapshot_names{"checkpoint_a.h5", "checkpoint_b.h5"};
 
 constexpr std::array<std::pair<MilestoneKind, const char*>, 4> kind_names{{{MilestoneKind::preparation, "preparation"},
                                                                             {MilestoneKind::hold, "hold"},
@@ -61,14 +65,31 @@ template <class Record, class Visit> void visit_fields(Record& r, Visit&& visit)
   visit("elastic_j", r.elastic_j);
 }
 
-} // namespace
-
-std::filesystem::path checkpoint_json_path(const std::filesystem::path& output_dir) {
-  return output_dir / "interrupted.json";
+// FNV-1a, 64 bits, of a file's bytes in hex: enough to tell a flipped bit or another file.
+std::string file_checksum(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw std::runtime_error(file.string() + ": cannot be read");
+  std::uint64_t hash = 0xcbf29ce484222325ULL;
+  std::vector<char> buffer(1 << 16);
+  while (in) {
+    in.read(buffer.data(), static_cast<std::streamsize>(buffer.size()));
+    for (std::streamsize i = 0; i < in.gcount(); ++i) {
+      hash ^= static_cast<unsigned char>(buffer[static_cast<std::size_t>(i)]);
+      hash *= 0x100000001b3ULL;
+    }
+  }
+  std::ostringstream hex;
+  hex << std::hex << std::setw(16) << std::setfill('0') << hash;
+  return hex.str();
 }
 
-std::filesystem::path checkpoint_snapshot_path(const std::filesystem::path& output_dir) {
-  return output_dir / "snapshot_interrupted.h5";
+void remove_snapshot(const std::filesystem::path& file) {
+  std::error_code ec; // a file that is not there is fine
+  for (const char* suffix : {"", ".xdmf", ".xdmf.partial"}) std::filesystem::remove(file.string() + suffix, ec);
+  // A write stopped part-way leaves FILE.tmp-PID (dem/hdf5_atomic_file.cpp).
+  const std::string stem = file.filename().string() + ".tmp-";
+  for (const auto& entry : std::filesystem::directory_iterator(file.parent_path(), ec))
+    if (entry.path().filename().string().rfind(stem, 0) == 0) std::filesystem::remove(entry.path(), ec);
 }
 
 void write_checkpoint_file(const std::filesystem::path& file, const CompressionCheckpointFile& content) {
@@ -92,13 +113,16 @@ void write_checkpoint_file(const std::filesystem::path& file, const CompressionC
                {"records", records},
                {"milestones", milestones},
                {"notes", c.so_far.notes},
-               {"scene_text", content.scene_text}};
+               {"scene_text", content.scene_text},
+               {"snapshot", content.snapshot},
+               {"snapshot_step", content.snapshot_step},
+               {"snapshot_checksum", content.snapshot_checksum}};
   write_file_atomically(file, json_text(j, 1) + "\n");
 }
 
 CompressionCheckpointFile read_checkpoint_file(const std::filesystem::path& file) {
   std::ifstream in(file, std::ios::binary);
-  if (!in) throw std::runtime_error(file.string() + ": cannot be read (no interrupted run to resume here?)");
+  if (!in) throw std::runtime_error(file.string() + ": cannot be read (no checkpoint of a run to resume here?)");
   std::ostringstream text;
   text << in.rdbuf();
   try {
@@ -108,6 +132,11 @@ CompressionCheckpointFile read_checkpoint_file(const std::filesystem::path& file
     }
     CompressionCheckpointFile content;
     content.scene_text = j.at("scene_text").get<std::string>();
+    content.snapshot = j.at("snapshot").get<std::string>();
+    if (std::find(snapshot_names.begin(), snapshot_names.end(), content.snapshot) == snapshot_names.end())
+      throw std::runtime_error("snapshot '" + content.snapshot + "' is none of checkpoint_a.h5, checkpoint_b.h5");
+    content.snapshot_step = j.at("snapshot_step").get<std::uint64_t>();
+    content.snapshot_checksum = j.at("snapshot_checksum").get<std::string>();
     experiments::CompressionCheckpoint& c = content.checkpoint;
     c.stage = j.at("stage").get<std::size_t>();
     c.stage_from_pa = j.at("stage_from_pa").get<double>();
@@ -133,6 +162,67 @@ CompressionCheckpointFile read_checkpoint_file(const std::filesystem::path& file
   } catch (const std::runtime_error& error) {
     throw std::runtime_error(file.string() + ": " + error.what());
   }
+}
+
+} // namespace
+
+std::filesystem::path checkpoint_json_path(const std::filesystem::path& output_dir) {
+  return output_dir / "checkpoint.json";
+}
+
+CompressionCheckpointWriter::CompressionCheckpointWriter(std::filesystem::path output_dir, std::string scene_text,
+                                                         dem::SystemSettings settings)
+    : dir_(std::move(output_dir)), scene_text_(std::move(scene_text)), settings_(settings) {
+  // Going on from a checkpoint here: write beside the snapshot it names.
+  std::error_code ec;
+  if (std::filesystem::exists(checkpoint_json_path(dir_), ec)) {
+    try {
+      current_ = read_checkpoint_file(checkpoint_json_path(dir_)).snapshot;
+    } catch (const std::runtime_error&) {
+      current_.clear(); // unreadable: the next write replaces it
+    }
+  }
+}
+
+void CompressionCheckpointWriter::write(const experiments::CompressionCheckpoint& checkpoint, const dem::System<2>& system) {
+  const std::string next = current_ == snapshot_names[0] ? snapshot_names[1] : snapshot_names[0];
+  remove_snapshot(dir_ / next); // a stale or partial one from an earlier stop
+  dem::write_snapshot(dir_ / next, system, settings_);
+  CompressionCheckpointFile content{scene_text_, checkpoint, next, system.step_count(), file_checksum(dir_ / next)};
+  write_checkpoint_file(checkpoint_json_path(dir_), content);
+  if (!current_.empty() && current_ != next) remove_snapshot(dir_ / current_);
+  current_ = next;
+  ++written_;
+}
+
+std::vector<std::filesystem::path> CompressionCheckpointWriter::files() const {
+  if (current_.empty()) return {};
+  return {checkpoint_json_path(dir_), dir_ / current_};
+}
+
+ResumableCheckpoint read_checkpoint(const std::filesystem::path& output_dir) {
+  const std::filesystem::path json_file = checkpoint_json_path(output_dir);
+  CompressionCheckpointFile file = read_checkpoint_file(json_file);
+  const std::filesystem::path snapshot = output_dir / file.snapshot;
+  const std::string checksum = file_checksum(snapshot);
+  if (checksum != file.snapshot_checksum) {
+    throw std::runtime_error(snapshot.string() + ": its checksum " + checksum + " is not the " + file.snapshot_checksum +
+                             " that " + json_file.string() + " recorded: the snapshot has changed since (a damaged or "
+                             "another run's file); run again without --resume");
+  }
+  dem::Snapshot<2> state = dem::read_snapshot<2>(snapshot);
+  if (state.state.step != file.snapshot_step) {
+    throw std::runtime_error(snapshot.string() + ": holds step " + std::to_string(state.state.step) + ", not the " +
+                             std::to_string(file.snapshot_step) + " of " + json_file.string());
+  }
+  return {std::move(file), std::move(state)};
+}
+
+void remove_checkpoint(const std::filesystem::path& output_dir) {
+  std::error_code ec;
+  std::filesystem::remove(checkpoint_json_path(output_dir), ec);
+  std::filesystem::remove(checkpoint_json_path(output_dir).string() + ".partial", ec);
+  for (const char* name : snapshot_names) remove_snapshot(output_dir / name);
 }
 
 } // namespace benderlab::cli

@@ -199,6 +199,7 @@ public:
     for (std::size_t p = first; p < plan_.size(); ++p) {
       const bool resumed = p == first && resumed_from_pa != nullptr;
       stage_from_pa_ = resumed ? *resumed_from_pa : 0.0;
+      stage_ = p;
       try {
         run_stage(p, resumed);
       } catch (const StopRequested&) {
@@ -293,6 +294,8 @@ private:
   void report(const std::string& stage, double fraction) {
     if (progress_) progress_(stage, fraction);
     if (control_.stop_requested && control_.stop_requested(system_)) throw StopRequested{};
+    if (control_.checkpoint_due && control_.on_checkpoint && control_.checkpoint_due(system_))
+      control_.on_checkpoint(CompressionCheckpoint{stage_, stage_from_pa_, result_}, system_);
   }
 
   void milestone(std::string name, MilestoneKind kind, std::size_t record) {
@@ -326,6 +329,7 @@ private:
   const CompressionControl& control_;
   std::vector<PlannedStage> plan_;
   double stage_from_pa_ = 0.0;
+  std::size_t stage_ = 0; // the stage running, for checkpoints
 };
 
 } // namespace

@@ -128,3 +128,29 @@ TEST_CASE("a checkpoint that does not fit the scene is refused", "[experiments][
   CHECK_THROWS_WITH(experiments::resume_compression(scene, on_path_without_preparation, snapshot),
                     Catch::Contains("does not fit"));
 }
+
+TEST_CASE("a periodic checkpoint lets a run that died after it go on as the uninterrupted run",
+          "[experiments][compression]") {
+  // The checkpoint is taken and the run goes on (to stand for one killed with -9 later on); the
+  // resume from the checkpoint alone must still give the uninterrupted run.
+  const experiments::CompressionScene scene = experiments::load_compression_scene(reduced_scene);
+  const CompressionResult& whole = uninterrupted_run();
+  const std::uint64_t end = whole.records.back().step;
+  const ScratchFolder scratch("compression-periodic-checkpoint");
+  std::optional<CompressionCheckpoint> saved;
+  std::uint64_t checkpoints = 0;
+  experiments::CompressionControl control;
+  control.checkpoint_due = [&](const dem::System<2>& system) { return system.step_count() >= (checkpoints + 1) * end / 3; };
+  control.on_checkpoint = [&](const CompressionCheckpoint& at, const dem::System<2>& system) {
+    ++checkpoints;
+    if (checkpoints == 2) { // the second: on the oedometer path, as the first is in preparation or near it
+      saved = at;
+      dem::write_snapshot(scratch / "periodic.h5", system, scene.system);
+    }
+  };
+  const CompressionResult checkpointed = experiments::run_compression(scene, {}, {}, control);
+  CHECK(checkpoints >= 2);
+  require_same_result(whole, checkpointed); // taking checkpoints changes nothing
+  REQUIRE(saved.has_value());
+  require_same_result(whole, experiments::resume_compression(scene, *saved, dem::read_snapshot<2>(scratch / "periodic.h5")));
+}

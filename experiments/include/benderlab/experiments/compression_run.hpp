@@ -98,10 +98,16 @@ using MilestoneCallback = std::function<void(const Milestone& milestone, const d
 // Stopping a run part-way (Ctrl-C, a step budget). stop_requested is asked at every progress report
 // of a stage (every 200 steps in preparation, every scene.oedometer.progress_interval_steps, at most
 // record_every_steps, on the path); once it says yes, on_interrupt gets the checkpoint and the
-// system, between two time steps, and the run returns with `interrupted` set.
+// system, between two time steps, and the run returns with `interrupted` set. checkpoint_due is
+// asked at the same reports; when it says yes, on_checkpoint gets the same checkpoint and system
+// and the run goes on (a periodic checkpoint that survives a hard stop: resuming from it is the
+// uninterrupted run too).
 struct CompressionControl {
+  using CheckpointCallback = std::function<void(const CompressionCheckpoint& checkpoint, const dem::System<2>& system)>;
   std::function<bool(const dem::System<2>& system)> stop_requested;
-  std::function<void(const CompressionCheckpoint& checkpoint, const dem::System<2>& system)> on_interrupt;
+  CheckpointCallback on_interrupt;
+  std::function<bool(const dem::System<2>& system)> checkpoint_due;
+  CheckpointCallback on_checkpoint;
 };
 
 // Records every scene.record_every_steps steps (in the preparation stages at the first stop check
@@ -138,7 +144,7 @@ CompressionResult compress_prepared(const CompressionScene& scene, const dem::Sn
 // preparation (the relaxation's background damping, walls at rest: a hold point or a leg's end
 // is refused). Not compared: the gas seed and void ratio, the box's shape (a tall specimen passes
 // for a square scene), the preparation stages' other settings. A relaxation interrupted part-way
-// (snapshot_interrupted.h5) passes too: give the preparation's snapshot.
+// (a checkpoint's snapshot) passes too: give the preparation's snapshot.
 void check_prepared_specimen(const CompressionScene& scene, const dem::Snapshot<2>& prepared,
                              const std::string& source);
 
