@@ -12,13 +12,14 @@ void write_file_atomically(const std::filesystem::path& path, const std::string&
   {
     std::ofstream out(partial, std::ios::binary);
     out << text;
-    written = static_cast<bool>(out);
+    out.close(); // the last bytes reach the disk here: a full disk shows at close, not at <<
+    written = !out.fail();
   }
   std::error_code ec;
   if (written) std::filesystem::rename(partial, path, ec);
   if (!written || ec) {
     std::filesystem::remove(partial, ec);
-    throw std::runtime_error(path.string() + ": cannot write");
+    throw std::runtime_error(path.string() + ": cannot write" + (ec ? ": " + ec.message() : " (disk full?)"));
   }
 }
 
