@@ -113,6 +113,9 @@ Trace read_scope_text(std::string_view text, const std::string& source_name,
   const char delimiter = options.delimiter.value_or(detail::sniff_delimiter(text));
   const detail::Input in{text, source_name, delimiter, detail::read_head(text, delimiter), options};
   const detail::Layout layout = parse_header(choose_layout(options, in.head), in);
+  if (layout.channels.size() > options.max_channels)
+    throw ReadError(source_name, layout.channels_line, 1, "at most " + std::to_string(options.max_channels) + " channels",
+                    std::to_string(layout.channels.size()));
   const char decimal_mark = options.decimal_mark.value_or(
       detail::sniff_decimal_mark(text, layout.data_offset, delimiter));
   return detail::assemble_trace(in, layout, detail::read_columns(in, layout, decimal_mark));

@@ -154,3 +154,15 @@ TEST_CASE("File text in a message has its control bytes escaped and is cut", "[r
     }
   }
 }
+
+TEST_CASE("A table wider than max_channels is refused before its rows are read", "[read][errors]") {
+  // A row of a million cells cost 1.3 GB of per-channel bookkeeping for a 4 MB file.
+  std::string cells;
+  for (int k = 0; k < 5000; ++k) cells += ",1";
+  const std::string table = "0" + cells + "\n1" + cells + "\n"; // time 0, 1 s and 5000 channels
+  CHECK_THROWS_WITH(io::read_scope_text(table, "wide.csv"),
+                    Contains("wide.csv:1:1: expected at most 4096 channels, found 5000"));
+  io::ReadOptions wider;
+  wider.max_channels = 5000;
+  CHECK(io::read_scope_text(table, "wide.csv", wider).channels().size() == 5000);
+}

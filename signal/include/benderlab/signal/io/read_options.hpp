@@ -24,6 +24,10 @@ struct ReadOptions {
   std::vector<std::string> channel_units; // replace the units, in file order (empty: keep)
   std::size_t min_channels = 1;           // fewer channels than this is a ReadError
   std::uintmax_t max_file_bytes = default_max_file_bytes;
+  // More channels than this is a ReadError: a scope has a few, a virtual test's export one per
+  // receiver slab; a row of a million cells would otherwise cost a thousand times its bytes in
+  // per-channel bookkeeping.
+  std::size_t max_channels = 4096;
 
   // --- Generic tables only. Setting any of these selects the generic layout; combining them with
   // a vendor other than "generic" is a std::invalid_argument.
