@@ -14,9 +14,18 @@ namespace benderlab::signal::io::detail {
 
 namespace {
 
+// A spreadsheet's or scope's mark of a missing or invalid value. A first row that holds one among
+// numbers is a data row (whose mark is then refused where it stands), not a header that would take
+// the first samples with it.
+bool is_missing_value_mark(std::string_view cell) {
+  for (const std::string_view mark : {"#N/A", "N/A", "NaN", "-NaN", "inf", "-inf", "+inf", "#VALUE!", "#DIV/0!", "#NUM!"})
+    if (iequals(cell, mark)) return true;
+  return false;
+}
+
 bool is_numeric_row(const HeadRow& row) {
   return std::all_of(row.cells.begin(), row.cells.end(), [](const Cell& c) {
-    return c.text.empty() || is_number(c.text, '.') || is_number(c.text, ',');
+    return c.text.empty() || is_number(c.text, '.') || is_number(c.text, ',') || is_missing_value_mark(c.text);
   });
 }
 

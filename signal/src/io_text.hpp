@@ -22,8 +22,8 @@ bool is_valid_utf8(std::string_view text) noexcept;
 // The bytes read as ISO-8859-1 (each byte its own code point), in UTF-8: a Windows or old scope
 // export's "\xB5s" becomes "µs". Every result is valid UTF-8, whatever the bytes.
 std::string latin1_to_utf8(std::string_view text);
-// A file's text as every reader sees it: without a UTF-8 byte-order mark, as Latin-1 when it is
-// not UTF-8, and with lone CRs (classic Mac OS line ends, in a file without any LF) as LFs. The
+// A file's text as every reader sees it: UTF-16 with a byte-order mark decoded, without a UTF-8
+// byte-order mark, as Latin-1 when it is not UTF-8, and with lone CRs (classic Mac OS line ends, in a file without any LF) as LFs. The
 // result views `text` or, when something had to change, `storage`.
 std::string_view normalised_text(std::string_view text, std::string& storage);
 

@@ -174,3 +174,25 @@ TEST_CASE("A time unit the file does not state is an assumption the trace carrie
   given.time_unit = "ms";
   CHECK(io::read_scope_text("0,1,0\n0.5,0,1\n1,0,0\n", "given.csv", given).source().assumptions.empty());
 }
+
+TEST_CASE("UTF-16 text with a byte-order mark is read, both byte orders", "[read][generic]") {
+  // "Time (µs),CH1 (V)\n0,1\n2,0\n" as Windows writes "Unicode" text.
+  const std::u16string text = u"Time (\u00B5s),CH1 (V)\n0,1\n2,0\n";
+  for (const bool little : {true, false}) {
+    std::string bytes = little ? "\xFF\xFE" : "\xFE\xFF";
+    for (const char16_t c : text) {
+      const char low = static_cast<char>(c & 0xFF), high = static_cast<char>(c >> 8);
+      bytes += little ? std::string{low, high} : std::string{high, low};
+    }
+    INFO((little ? "little" : "big") << "-endian");
+    const Trace t = io::read_scope_text(bytes, "utf16.csv");
+    CHECK(t.dt() == Approx(2e-6).epsilon(1e-12));
+    CHECK(t.channel("CH1").values == std::vector<double>{1.0, 0.0});
+  }
+}
+
+TEST_CASE("A first row with a missing-value mark among numbers is data, refused where it stands", "[read][generic]") {
+  // As a "header" it silently took the first samples with it.
+  CHECK_THROWS_WITH(io::read_scope_text("#N/A,1,0\n1,0,0\n2,0,1\n", "na.csv"),
+                    Catch::Contains("na.csv:1:1:") && Catch::Contains("found '#N/A'"));
+}
