@@ -214,7 +214,16 @@ int run_analyse(const AnalyseArgs& a) {
     if (show_progress) progress.advance();
   }
   if (show_progress) progress.finish();
-  if (!a.table.empty()) write_table(a.table, outcomes);
+  // A table that cannot be written (a full disk, a bad path) is one more error: the results
+  // computed are printed all the same.
+  std::string table_error;
+  if (!a.table.empty()) {
+    try {
+      write_table(a.table, outcomes);
+    } catch (const std::exception& e) {
+      table_error = e.what();
+    }
+  }
 
   std::size_t failed = 0;
   nlohmann::ordered_json files = nlohmann::ordered_json::array(), errors = nlohmann::ordered_json::array();
@@ -228,10 +237,14 @@ int run_analyse(const AnalyseArgs& a) {
       ++failed;
     }
   }
+  if (!table_error.empty()) {
+    std::cerr << "benderlab analyse: " << table_error << "\n";
+    errors.push_back({{"file", a.table}, {"error", table_error}});
+  }
   const auto steps = a.keeps_analyses() ? summarise_steps(a, outcomes, !a.json) : nlohmann::ordered_json::array();
   if (a.json) std::cout << json_text(nlohmann::ordered_json{{"files", files}, {"errors", errors}, {"steps", steps}}) << "\n";
   if (failed) std::cerr << "benderlab analyse: " << failed << " of " << outcomes.size() << " shots failed\n";
-  return failed ? 1 : 0;
+  return failed || !table_error.empty() ? 1 : 0;
 }
 
 } // namespace

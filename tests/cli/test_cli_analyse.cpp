@@ -206,3 +206,17 @@ TEST_CASE("a missing file is a run failure naming it", "[cli]") {
   CHECK(r.exit_code == 1);
   CHECK(r.err.find("/no/such/folder") != std::string::npos);
 }
+
+TEST_CASE("a table that cannot be written loses none of the results printed", "[cli]") {
+  ScratchFolder dir("table_error");
+  write_shot(dir / "s.csv");
+  const auto table = dir / "no_such_folder" / "vs.csv"; // its folder does not exist
+  const CliResult r = run_cli("analyse " + in_quotes(dir / "s.csv") + " --length 0.1 --density 1800 --json --table " +
+                              in_quotes(table));
+  CHECK(r.exit_code == 1);
+  const auto j = nlohmann::json::parse(r.out);
+  REQUIRE(j.at("files").size() == 1);
+  CHECK(j["files"][0].at("median").at("vs_m_s").get<double>() == Approx(200.0).epsilon(0.02));
+  REQUIRE(j.at("errors").size() == 1);
+  CHECK(j["errors"][0].at("file") == table.string());
+}
