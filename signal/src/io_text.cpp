@@ -37,6 +37,15 @@ std::string_view strip_utf8_bom(std::string_view text) noexcept {
 bool is_valid_utf8(std::string_view text) noexcept {
   const auto byte = [&](std::size_t i) { return static_cast<unsigned char>(text[i]); };
   for (std::size_t i = 0; i < text.size();) {
+    // Scope files are ASCII but for a unit or a name: 32 bytes at a time while no high bit is set.
+    if (i + 32 <= text.size()) {
+      std::uint64_t words[4];
+      std::memcpy(words, text.data() + i, sizeof words);
+      if (((words[0] | words[1] | words[2] | words[3]) & 0x8080808080808080ULL) == 0) {
+        i += 32;
+        continue;
+      }
+    }
     const unsigned char lead = byte(i);
     if (lead < 0x80) {
       ++i;
@@ -122,7 +131,12 @@ std::string_view normalised_text(std::string_view text, std::string& storage) {
     text = storage;
   }
   text = strip_utf8_bom(text);
-  if (!is_valid_utf8(text)) {
+  // The encoding is judged on the first 64 KiB (cut at a character's start): every layout's names
+  // and units lie there, and a non-ASCII byte among the numbers below is refused as no number
+  // anyway; checking a whole 100 MB file would cost a few % of its reading.
+  std::size_t judged = std::min<std::size_t>(text.size(), 1 << 16);
+  while (judged < text.size() && judged > 0 && (static_cast<unsigned char>(text[judged]) & 0xC0) == 0x80) --judged;
+  if (!is_valid_utf8(text.substr(0, judged))) {
     storage = latin1_to_utf8(text);
     text = storage;
   }
