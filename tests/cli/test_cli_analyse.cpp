@@ -48,7 +48,7 @@ TEST_CASE("inspect --json shows what the reader understood", "[cli]") {
   CHECK(j.contains("vendor"));
 }
 
-TEST_CASE("--json prints its object for a Latin-1 header and a file name that is not UTF-8", "[cli]") {
+TEST_CASE("inspect --json prints its object for a Latin-1 header and a file name that is not UTF-8", "[cli]") {
   // A Windows export's "\xB5s" and a name with a Latin-1 byte made --json print nothing.
   ScratchFolder dir("inspect_latin1");
   const std::filesystem::path file = dir / "shot_\xE9.csv";
