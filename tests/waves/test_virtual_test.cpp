@@ -48,6 +48,21 @@ TEST_CASE("virtual test: a lattice's headline is its long-wave speed, with an in
   }
 }
 
+TEST_CASE("virtual test: a Vs0 far from the static probe's speed is flagged", "[virtual_test]") {
+  // The square lattice's static probe equals rho Vs0^2 within 0.13 %; against a probe that read a
+  // modulus 2x as high Vs0 is 29 % below its speed (the flag), against 1.3x 12 % (no flag).
+  const LatticeBenderPlan lattice = plan_lattice_bender_test(test::clay_lattice(LatticeKind::square, 160));
+  VirtualTestOptions options;
+  options.linearity_check = false;
+  for (const double factor : {2.0, 1.3}) {
+    VirtualTestPlan plan = lattice_test_plan(lattice, {});
+    REQUIRE(plan.static_probe);
+    plan.static_probe->shear_modulus_pa *= factor;
+    INFO("static modulus x " << factor);
+    CHECK(has(run_virtual_test(plan, options).headline.flags, flag_static_disagrees) == (factor == 2.0));
+  }
+}
+
 TEST_CASE("virtual test: without slabs the headline is the arrival fits' median, flagged", "[virtual_test]") {
   const LatticeBenderPlan lattice = plan_lattice_bender_test(test::clay_lattice(LatticeKind::square, 160));
   VirtualTestPlan plan = lattice_test_plan(lattice, {});

@@ -61,6 +61,11 @@ Headline headline_of(const VirtualTestPlan& plan, const VirtualTestResult& r, st
       if (p.in_long_wave_fit) misfit += p.misfit / static_cast<double>(fit.points);
     if (fit.points < 5) h.flags.push_back(flag_few_points);
     if (misfit > 0.3) h.flags.push_back(flag_scattering);
+    if (!std::isfinite(fit.ci95_high_m_s)) h.flags.push_back(flag_unbounded);
+    if (r.test.axis == DriveAxis::x && plan.static_probe && plan.static_probe->solved) {
+      const double static_vs = std::sqrt(plan.static_probe->shear_modulus_pa / plan.density.dry_kg_m3);
+      if (std::abs(fit.vs0_m_s / static_vs - 1.0) > 0.2) h.flags.push_back(flag_static_disagrees);
+    }
   } else {
     h.vs_m_s = median_arrival_fit_vs_m_s(r.time_domain);
     h.found = std::isfinite(h.vs_m_s);

@@ -57,6 +57,11 @@ inline constexpr const char* flag_no_dispersion = "headline_from_time_domain";  
 inline constexpr const char* flag_nonlinear = "nonlinear_response";              // linearity error > 0.1
 inline constexpr const char* flag_scattering = "plane_wave_misfit_above_0.3";    // mean misfit of the fitted frequencies
 inline constexpr const char* flag_few_points = "long_wave_fit_below_5_points";
+// The fit's 95 % interval of a1 (k^2 = a1 w^2 ...) reaches 0: Vs0 has no upper bound.
+inline constexpr const char* flag_unbounded = "long_wave_interval_unbounded";
+// A shear test's Vs0 is more than 20 % from the frozen network's static sqrt(G / rho), which the
+// long-wave limit should equal: the fit extrapolated beyond what the record measured.
+inline constexpr const char* flag_static_disagrees = "static_probe_disagrees_above_20_percent";
 // A receiver moved more than 20 times the pulse's amplitude: not a small wave, but a rearrangement
 // (a contact that slipped or a rod that snapped over) in one run of a DEM pair and not the other.
 inline constexpr const char* flag_event = "response_above_20x_input";
