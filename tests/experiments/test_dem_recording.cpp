@@ -54,6 +54,15 @@ double law_force_n(const Pair& pair, double overlap_m) {
          pair.charge_product * c.stiffness_n_m * ramp;
 }
 
+// Two unit spheres of unit density in the x-z plane, 3 m apart centre to centre, the second
+// moving along x at `speed_m_s`; the [contact] table with `stiffness` N/m.
+std::string two_spheres_2d(const std::string& stiffness, const std::string& speed_m_s) {
+  return "[contact]\nnormal_stiffness_n_m = " + stiffness +
+         "\n[[sphere]]\nposition_m = [0.0, 0.0]\nradius_m = 1.0\ndensity_kg_m3 = 1.0\n"
+         "[[sphere]]\nposition_m = [3.0, 0.0]\nvelocity_m_s = [" + speed_m_s + ", 0.0]\nradius_m = 1.0\n"
+         "density_kg_m3 = 1.0\n";
+}
+
 } // namespace
 
 TEST_CASE("the uncharged pair meets after gap / speed and stays in contact pi sqrt(m / kn)", "[experiments][record]") {
@@ -97,24 +106,8 @@ TEST_CASE("charged pairs reach contact when the Coulombian ramp says and feel it
 }
 
 TEST_CASE("the recording CSV has a header with units and one row per sample", "[experiments][record]") {
-  const auto scene = experiments::parse_dem_scene(R"(
-[run]
-dimension = 2
-steps = 7
-record_every_steps = 3
-[contact]
-normal_stiffness_n_m = 1.0e3
-[[sphere]]
-position_m = [0.0, 0.0]
-radius_m = 1.0
-density_kg_m3 = 1.0
-[[sphere]]
-position_m = [3.0, 0.0]
-velocity_m_s = [-1.0, 0.0]
-radius_m = 1.0
-density_kg_m3 = 1.0
-)",
-                                                  "csv.toml");
+  const auto scene = experiments::parse_dem_scene(
+      "[run]\ndimension = 2\nsteps = 7\nrecord_every_steps = 3\n" + two_spheres_2d("1.0e3", "-1.0"), "csv.toml");
   const experiments::DemRecording r = experiments::record_dem_run(scene);
   std::istringstream csv(experiments::recording_csv(r));
   std::string line;
@@ -153,27 +146,15 @@ density_kg_m3 = 0.238732414637843
 }
 
 TEST_CASE("a run too long to count or to record is refused before any work, naming the file", "[experiments][record]") {
-  const auto spheres = [](const std::string& stiffness) {
-    return "[contact]\nnormal_stiffness_n_m = " + stiffness + R"(
-[[sphere]]
-position_m = [0.0, 0.0]
-radius_m = 1.0
-density_kg_m3 = 1.0
-[[sphere]]
-position_m = [3.0, 0.0]
-radius_m = 1.0
-density_kg_m3 = 1.0
-)";
-  };
   // 1e300 N/m: a step of ~1e-152 s, so 1 s would be ~1e151 steps (it overflowed to 0 steps and exit 0).
   const auto stiff = experiments::parse_dem_scene("[run]\ndimension = 2\nduration_s = 1.0\n" +
-                                                      spheres("1.0e300"),
+                                                      two_spheres_2d("1.0e300", "0.0"),
                                                   "stiff.toml");
   CHECK_THROWS_WITH(experiments::record_dem_run(stiff),
                     Catch::StartsWith("stiff.toml: run: duration_s 1 s at a time step of") &&
                         Catch::Contains("more than the 1e+12 steps"));
   // 1e11 steps recorded every step: ~1e13 bytes of samples, more than any machine this runs on.
-  const auto recorded = experiments::parse_dem_scene("[run]\ndimension = 2\nsteps = 100000000000\n" + spheres("1.0e3"),
+  const auto recorded = experiments::parse_dem_scene("[run]\ndimension = 2\nsteps = 100000000000\n" + two_spheres_2d("1.0e3", "0.0"),
                                                      "recorded.toml");
   CHECK_THROWS_WITH(experiments::record_dem_run(recorded),
                     Catch::StartsWith("recorded.toml: run: 100000000000 steps recorded every 1") &&
